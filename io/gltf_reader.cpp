@@ -3,12 +3,18 @@
 #include "io/gltf_reader.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <climits>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -23,6 +29,22 @@ namespace {
 
 constexpr const char* kHelper = "stillpoint-gltf";
 
+// The reader's time limit, seconds: Assimp reads a large take in a few seconds, and a file
+// on which it loops or blocks must not hang stillpoint. STILLPOINT_GLTF_TIMEOUT overrides it.
+constexpr double kDefaultTimeLimit = 120.0;
+
+double time_limit() {
+  const char* env = std::getenv("STILLPOINT_GLTF_TIMEOUT");
+  if (env != nullptr) {
+    char* end = nullptr;
+    const double v = std::strtod(env, &end);
+    if (end != env && *end == '\0' && v > 0.0 && v <= 86400.0) {
+      return v;
+    }
+  }
+  return kDefaultTimeLimit;
+}
+
 std::string executable_dir() {
   char buf[PATH_MAX];
   const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
@@ -33,9 +55,12 @@ std::string executable_dir() {
   return p.substr(0, p.rfind('/'));
 }
 
-// Next to the executable (the build's cli/ and an install's bin/), ../libexec, then where
-// the build put it.
+// STILLPOINT_GLTF_HELPER when set (packaging and tests), else next to the executable (the
+// build's cli/ and an install's bin/), ../libexec, then where the build put it.
 std::string helper_path() {
+  if (const char* env = std::getenv("STILLPOINT_GLTF_HELPER"); env != nullptr && *env != '\0') {
+    return access(env, X_OK) == 0 ? std::string(env) : std::string();
+  }
   const std::string here = executable_dir();
   for (const std::string& c : {here + "/" + kHelper, here + "/../libexec/" + kHelper,
                                std::string(STILLPOINT_GLTF_HELPER_DIR) + "/" + kHelper}) {
@@ -87,16 +112,43 @@ GltfTake read_gltf(const std::string& path, std::size_t file_index) {
   write_end.fd = -1;
   std::string bytes;
   char buf[1 << 16];
+  const double limit = time_limit();
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit);
+  bool timed_out = false;
   for (;;) {
-    const ssize_t n = read(read_end.fd, buf, sizeof buf);
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      timed_out = true;
+      break;
+    }
+    pollfd pfd{read_end.fd, POLLIN, 0};
+    const int ready = poll(&pfd, 1, static_cast<int>(std::min<long long>(left.count(), INT_MAX)));
+    if (ready < 0 && errno == EINTR) {
+      continue;
+    }
+    if (ready == 0) {
+      continue;  // the deadline is checked above
+    }
+    const ssize_t n = ready < 0 ? -1 : read(read_end.fd, buf, sizeof buf);
     if (n > 0) {
       bytes.append(buf, static_cast<std::size_t>(n));
     } else if (n == 0 || errno != EINTR) {
       break;
     }
   }
+  if (timed_out) {
+    kill(pid, SIGKILL);
+  }
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (timed_out) {
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%g", limit);
+    throw InputError(path, 0,
+                     std::string("cannot read glTF: the reader took longer than ") + seconds +
+                         " s on this file (STILLPOINT_GLTF_TIMEOUT sets the limit)");
   }
   if (WIFSIGNALED(status)) {
     throw InputError(path, 0,

@@ -4,7 +4,9 @@
 // Assimp runs in a helper process, stillpoint-gltf (gltf_helper.cpp), that hands the take
 // back as bytes (gltf_stream.hpp): the stillpoint program is linked statically for its
 // startup time, and a static program cannot load Assimp's shared library. A crash of the
-// reader on a hostile file also becomes a one-line error instead of taking stillpoint down.
+// reader on a hostile file also becomes a one-line error instead of taking stillpoint down,
+// and so does a reader that runs past its time limit (120 s; STILLPOINT_GLTF_TIMEOUT, in
+// seconds, overrides it), which is then killed.
 //
 // glTF stores keys as 32-bit floats; they are widened to double as read and every later step
 // (interpolation, forward kinematics) is in double. Frame times come from the file: the

@@ -3,7 +3,7 @@ set(take "${PROJECT_SOURCE_DIR}/tests/data/cmu_131_01_start_walk_stop.bvh")
 set(script "${CMAKE_CURRENT_SOURCE_DIR}/expect_cli.cmake")
 
 function(cli_test name code)
-  cmake_parse_arguments(T "" "ERR;OUT;INPUT;NAME" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "" "ERR;OUT;INPUT;NAME" "ARGS;ENV" ${ARGN})
   string(REPLACE ";" "|" args "${T_ARGS}")
   set(defs -DEXE=$<TARGET_FILE:stillpoint> "-DARGS=${args}" -DCODE=${code}
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name})
@@ -19,7 +19,8 @@ function(cli_test name code)
   if(T_NAME)
     list(APPEND defs "-DINPUT_NAME=${T_NAME}")
   endif()
-  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${script})
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} -E env ${T_ENV} ${CMAKE_COMMAND} ${defs}
+                                    -P ${script})
 endfunction()
 
 set(header "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n}\nMOTION\n")
@@ -82,4 +83,9 @@ cli_test(unsupported_type 1 ARGS info @INPUT@ NAME take.fbx INPUT "x\n"
 # glTF goes through the stillpoint-gltf helper: a broken file is still one line, exit 1.
 cli_test(bad_gltf 1 ARGS info @INPUT@ INPUT "not a glTF file\n" NAME input.glb
          ERR "^stillpoint: error: [^\n]*input.glb: cannot read as glTF[^\n]*\n?$")
+# A glTF reader that never finishes is killed at its time limit: one line, exit 1.
+cli_test(gltf_time_limit 1 ARGS info @INPUT@ INPUT "glTF" NAME input.glb
+         ENV STILLPOINT_GLTF_HELPER=${CMAKE_CURRENT_SOURCE_DIR}/hanging_gltf_helper.sh
+             STILLPOINT_GLTF_TIMEOUT=0.5
+         ERR "input.glb: cannot read glTF: the reader took longer than 0.5 s on this file")
 cli_test(threads_option 0 ARGS detect --threads 1 ${take} OUT "cmu")
