@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "io/bvh_file.hpp"
+#include "io/decimal.hpp"
 #include "io/input_error.hpp"
 #include "kernel/parallel_for.hpp"
 
@@ -467,6 +468,11 @@ class Parser {
         }
         const char* b = *p == '+' ? p + 1 : p;
         double v;
+        if (const char* q = read_plain_decimal(b, end, v)) {
+          out.push_back(v);
+          p = q;
+          continue;
+        }
         const auto [ptr, ec] = std::from_chars(b, end, v);
         if (ec != std::errc() || (ptr != end && !is_space(*ptr)) || !std::isfinite(v)) {
           const char* e = p;
