@@ -12,24 +12,19 @@ namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
-// Rotation about one coordinate axis by `deg` degrees, built directly from sin and cos.
-Eigen::Matrix3d axis_rotation(int axis, double deg) {
+// r = r * (rotation about coordinate axis `axis` by `deg` degrees). Only the two columns
+// the rotation mixes change: the full 3x3 product's other terms are exact zeros and ones.
+void rotate_about_axis(Eigen::Matrix3d& r, int axis, double deg) {
   const double a = deg * kDegree;
   const double c = std::cos(a);
   const double s = std::sin(a);
-  Eigen::Matrix3d r;
-  switch (axis) {
-    case 0:
-      r << 1, 0, 0, 0, c, -s, 0, s, c;
-      break;
-    case 1:
-      r << c, 0, s, 0, 1, 0, -s, 0, c;
-      break;
-    default:
-      r << c, -s, 0, s, c, 0, 0, 0, 1;
-      break;
-  }
-  return r;
+  // Rx mixes columns (1, 2), Ry (2, 0), Rz (0, 1): column i' = c i + s j, j' = c j - s i.
+  const int i = axis == 0 ? 1 : axis == 1 ? 2 : 0;
+  const int j = axis == 0 ? 2 : axis == 1 ? 0 : 1;
+  const Eigen::Vector3d ci = r.col(i);
+  const Eigen::Vector3d cj = r.col(j);
+  r.col(i) = c * ci + s * cj;
+  r.col(j) = c * cj - s * ci;
 }
 
 }  // namespace
@@ -53,17 +48,17 @@ RigidTransform bvh_local_transform(const BvhJoint& joint, const double* values) 
         break;
       case BvhChannel::Xrotation:
         if (v != 0.0) {
-          t.rotation = t.rotation * axis_rotation(0, v);
+          rotate_about_axis(t.rotation, 0, v);
         }
         break;
       case BvhChannel::Yrotation:
         if (v != 0.0) {
-          t.rotation = t.rotation * axis_rotation(1, v);
+          rotate_about_axis(t.rotation, 1, v);
         }
         break;
       case BvhChannel::Zrotation:
         if (v != 0.0) {
-          t.rotation = t.rotation * axis_rotation(2, v);
+          rotate_about_axis(t.rotation, 2, v);
         }
         break;
     }
