@@ -187,6 +187,13 @@ std::vector<Constraint> reduce_pair(const std::vector<RigidTransform>& poses, co
     }
   };
   for (const TemporalComponent& comp : temporal_components(elementary, zone)) {
+    // Every window a sweep finds lies within the component's frames, and refining only
+    // trims: a component too short for a constraint yields none.
+    const std::size_t first_frame = comp.first_frame(elementary);
+    const std::size_t last_frame = comp.last_frame(elementary);
+    if (!long_enough(first_frame, last_frame)) {
+      continue;
+    }
     // Rigid: each run of rigid steps.
     for (std::size_t i = comp.first; i <= comp.last;) {
       if (elementary[i].kind != ElementaryKind::rigid) {
@@ -197,13 +204,13 @@ std::vector<Constraint> reduce_pair(const std::vector<RigidTransform>& poses, co
       while (j < comp.last && elementary[j + 1].kind == ElementaryKind::rigid) {
         ++j;
       }
-      keep(ConstraintKind::rigid,
-           sweep(fit, ConstraintKind::rigid, elementary[i].step, elementary[j].step + 1));
+      const std::size_t run_first = elementary[i].step, run_last = elementary[j].step + 1;
+      if (long_enough(run_first, run_last)) {  // as for components
+        keep(ConstraintKind::rigid, sweep(fit, ConstraintKind::rigid, run_first, run_last));
+      }
       i = j + 1;
     }
     // A rigid constraint over the whole component implies every line and point in it.
-    const std::size_t first_frame = comp.first_frame(elementary);
-    const std::size_t last_frame = comp.last_frame(elementary);
     if (std::any_of(found.begin(), found.end(), [&](const Constraint& c) {
           return c.kind == ConstraintKind::rigid && c.start == first_frame && c.end == last_frame;
         })) {
