@@ -29,6 +29,10 @@ bool cylinder_meets_zone(const Eigen::Vector3d& a, const Eigen::Vector3d& u, dou
 
 }  // namespace
 
+double ElementaryConstraint::angle() const {
+  return 2.0 * std::atan2(half_angle_sine, half_angle_cosine);
+}
+
 std::vector<ElementaryConstraint> elementary_constraints(const std::vector<RigidTransform>& poses,
                                                          const Zone& zone, double step_tolerance) {
   std::vector<ElementaryConstraint> out;
@@ -80,7 +84,8 @@ std::vector<ElementaryConstraint> elementary_constraints(const std::vector<Rigid
       continue;
     }
     e.kind = ElementaryKind::line;
-    e.angle = s.angle();
+    e.half_angle_sine = s.half_angle_sine;
+    e.half_angle_cosine = s.half_angle_cosine;
     e.point = axis_point;
     e.direction = s.axis;
     e.radius = radius;

@@ -26,8 +26,14 @@ struct ElementaryConstraint {
   // Lines: radius of the tolerance cylinder around the axis, the points that moved less than
   // the step tolerance: sqrt(eps^2 - pitch^2) / (2 sin(angle / 2)). File units.
   double radius = 0.0;
-  double angle = 0.0;  // lines: rotation of the step, radians in [0, pi]
+  // Lines: sin and cos of half the step's rotation angle (the angle itself, an atan2, is
+  // computed when asked: the merge does not need it).
+  double half_angle_sine = 0.0;
+  double half_angle_cosine = 1.0;
   double pitch = 0.0;  // lines: translation along the axis, file units
+
+  // Lines: the rotation of the step, radians in [0, pi].
+  double angle() const;
 };
 
 // The elementary constraints of the relative poses `poses` (M_i, object to reference) with

@@ -52,7 +52,7 @@ TEST(ElementaryConstraint, HingeGivesItsAxisAndCylinder) {
     EXPECT_LT((w - w.dot(u) * u).norm(), 1e-12);
     // r = eps / (2 sin(theta/2)) for zero pitch.
     EXPECT_NEAR(k.radius, 0.001 / (2 * std::sin(1.0 / 30)), 1e-12);
-    EXPECT_NEAR(k.angle, 2.0 / 30, 1e-12);
+    EXPECT_NEAR(k.angle(), 2.0 / 30, 1e-12);
   }
 }
 
@@ -112,7 +112,7 @@ TEST(ElementaryConstraint, ZeroLengthZoneAndHalfTurn) {
                              ball, 1e-3);
   ASSERT_EQ(e.size(), 2u);
   EXPECT_EQ(e[0].kind, ElementaryKind::line);
-  EXPECT_NEAR(e[0].angle, M_PI, 1e-12);
+  EXPECT_NEAR(e[0].angle(), M_PI, 1e-12);
   EXPECT_GT(std::abs(e[0].direction.y()), 1 - 1e-12);
 }
 
