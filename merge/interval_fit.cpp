@@ -153,11 +153,14 @@ void IntervalFit::with_means(Candidate& c) const {
   }
 }
 
-double IntervalFit::drift(const Candidate& c) const {
+double IntervalFit::drift(const Candidate& c, double cap) const {
   double worst = 0.0;
   for (std::size_t k = 0; k < c.witnesses.size(); ++k) {
     for (std::size_t j = c.start; j <= c.end; ++j) {
       worst = std::max(worst, (poses_[j].apply(c.witnesses[k]) - c.means[k]).norm());
+      if (worst >= cap) {
+        return worst;
+      }
     }
   }
   return worst;
@@ -171,8 +174,13 @@ double IntervalFit::tolerance(ConstraintKind kind, std::size_t s, std::size_t e)
   if (g.tolerance < 0.0) {
     // The best still point anywhere: how still anything of the object is over [s, e].
     const std::optional<Candidate> point = fit(ConstraintKind::point, s, e, false);
+    // A point drifting drift_ / kDimensionRatio or more leaves the tolerance at drift_: its
+    // drift is not needed beyond that (exactly so for a power-of-two ratio).
+    static_assert(kDimensionRatio == 2.0);
     g.tolerance =
-        point ? std::min(drift_, std::max(kDimensionRatio * drift(*point), floor_)) : drift_;
+        point ? std::min(drift_, std::max(kDimensionRatio * drift(*point, drift_ / kDimensionRatio),
+                                          floor_))
+              : drift_;
   }
   return g.tolerance;
 }

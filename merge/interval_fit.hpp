@@ -56,8 +56,9 @@ class IntervalFit {
   std::optional<Candidate> fit(ConstraintKind kind, std::size_t s, std::size_t e,
                                bool in_zone = true) const;
 
-  // The largest distance of a witness from its mean position over [c.start, c.end].
-  double drift(const Candidate& c) const;
+  // The largest distance of a witness from its mean position over [c.start, c.end]; once
+  // that reaches `cap`, some distance of at least `cap`.
+  double drift(const Candidate& c, double cap = INFINITY) const;
 
   // The tolerance a candidate of `kind` over [s, e] must meet: the drift tolerance, and for
   // rigid and line candidates also kDimensionRatio times the drift of the best point over the
