@@ -49,6 +49,11 @@ inline std::size_t thread_count(std::size_t requested, std::size_t work, std::si
   return std::min(thread_count(requested), 1 + work / per_thread);
 }
 
+// Called first on every thread parallel_for starts (not on the calling thread), when set:
+// the program's memory set-up (cli/process_memory.hpp) prepares the thread's heap there.
+// It must not affect what any body computes.
+inline void (*worker_start_hook)() = nullptr;
+
 template <class Body>
 void parallel_for(std::size_t count, std::size_t threads, Body&& body) {
   const std::size_t n = std::min(thread_count(threads), count);
@@ -73,7 +78,12 @@ void parallel_for(std::size_t count, std::size_t threads, Body&& body) {
   pool.reserve(n > 0 ? n - 1 : 0);
   for (std::size_t t = 1; t < n; ++t) {
     try {
-      pool.emplace_back(work);
+      pool.emplace_back([&work] {
+        if (worker_start_hook != nullptr) {
+          worker_start_hook();
+        }
+        work();
+      });
     } catch (const std::system_error&) {
       break;  // no more threads to be had: the ones running share the work
     }
