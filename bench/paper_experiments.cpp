@@ -43,8 +43,9 @@ std::size_t index_of(const Take& t, const std::string& name) {
   return *i;
 }
 
-// Median wall time of `runs` detections, milliseconds.
-double time_ms(const Take& take, const DetectionSettings& s, Detection& out, int runs = 7) {
+// Minimum wall time of `runs` detections, milliseconds: on a shared VM the minimum is the
+// stable figure (docs/benchmarks.md).
+double time_ms(const Take& take, const DetectionSettings& s, Detection& out, int runs = 15) {
   std::vector<double> ms;
   for (int r = 0; r < runs; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -52,8 +53,7 @@ double time_ms(const Take& take, const DetectionSettings& s, Detection& out, int
     ms.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
+  return *std::min_element(ms.begin(), ms.end());
 }
 
 // Runs of frames where joint `j` moves slower than 0.1 m/s for at least 0.1 s.

@@ -8,7 +8,13 @@ mocap="${1:-../shared/data/mocap}"
 out="${2:-build/experiments}"
 mkdir -p "$out"
 cmake --build build --target stillpoint_experiments >/dev/null
-build/bench/stillpoint_experiments "$mocap" "$out" | tee "$out/table.md"
+# One CPU, the last one (the first takes more of the VM's interrupts): one thread, and
+# figures that do not depend on the other CPU's load.
+pin=()
+if command -v taskset >/dev/null; then
+  pin=(taskset -c "$(($(nproc) - 1))")
+fi
+"${pin[@]}" build/bench/stillpoint_experiments "$mocap" "$out" | tee "$out/table.md"
 if command -v chromium >/dev/null; then
   for page in "$out"/*.html; do
     chromium --headless --no-sandbox --disable-gpu --disable-background-networking \

@@ -60,6 +60,7 @@ def main():
     make_take(walk, range(250, 750))
     make_take(long, [i % 994 for i in range(2752)])
     rows = [
+        ("a process that does nothing (/bin/true)", ["/bin/true"]),
         ("startup only", [exe, "--version"]),
         ("walk, 500 frames: info", [exe, "info", walk]),
         ("walk, 500 frames: info, plain heap", [exe, "info", walk], PLAIN),
