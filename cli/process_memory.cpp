@@ -25,17 +25,12 @@ constexpr std::uintptr_t kArenaHeap = std::uintptr_t{64} << 20;
 
 std::uintptr_t main_heap_start = 0;  // the break before tune_process_memory moved it
 
-// A worker thread's arena, on the thread's first call: advise its heap for huge pages and
-// fill the rest of its first 2 MiB region, where malloc has already written its headers in
-// 4 KiB pages, with a block that is never touched nor freed (address space only).
-// Allocations then start on a huge page. An arena is prepared once: a later thread that is
-// handed it (glibc reuses the arenas of finished threads) finds it in `prepared`.
+// A worker thread's arena, when the thread starts: advise its heap for huge pages and fill
+// the rest of its first 2 MiB region, where malloc has already written its headers in 4 KiB
+// pages, with a block that is never touched nor freed (address space only). Allocations
+// then start on a huge page. An arena is prepared once: a later thread that is handed it
+// (glibc reuses the arenas of finished threads) finds it in `prepared`.
 void prepare_worker_heap() {
-  thread_local bool done = false;
-  if (done) {
-    return;
-  }
-  done = true;
   void* probe = std::malloc(64);
   const auto at = reinterpret_cast<std::uintptr_t>(probe);
   const std::uintptr_t heap = at & ~(kArenaHeap - 1);
