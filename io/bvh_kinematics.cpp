@@ -69,7 +69,6 @@ RigidTransform bvh_local_transform(const BvhJoint& joint, const double* values) 
 std::vector<Object> bvh_objects(const BvhFile& file, std::size_t file_index, std::size_t threads) {
   const std::size_t n = file.joints.size();
   std::vector<Object> objects(n);
-  std::vector<bool> has_child_joint(n, false);
   for (std::size_t j = 0; j < n; ++j) {
     const BvhJoint& joint = file.joints[j];
     Object& o = objects[j];
@@ -81,13 +80,10 @@ std::vector<Object> bvh_objects(const BvhFile& file, std::size_t file_index, std
       o.zone.push_back(e);
     }
     if (joint.parent) {
-      has_child_joint[*joint.parent] = true;
       objects[*joint.parent].zone.push_back(joint.offset);
     }
   }
-  for (std::size_t j = 0; j < n; ++j) {
-    objects[j].prop = !file.joints[j].parent && !has_child_joint[j];
-  }
+  mark_props(objects);
   // Frames are independent: blocks of them in parallel. Joints are in depth-first order, so
   // a parent's pose is ready before its children's.
   // A thread per 25 000 joint-frames: below that, starting one costs more than it saves.

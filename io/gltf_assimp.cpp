@@ -240,11 +240,9 @@ GltfTake read_gltf_assimp(const std::string& path) {
     }
   }
   // Zones: child objects' rest positions (frame 0) and mesh bounds, in metres.
-  std::vector<bool> has_child(out.objects.size(), false);
   for (std::size_t k = 0; k < out.objects.size(); ++k) {
     if (out.objects[k].parent) {
       const std::size_t p = *out.objects[k].parent;
-      has_child[p] = true;
       out.objects[p].zone.push_back(
           out.objects[p].world[0].inverse().apply(out.objects[k].world[0].translation));
     }
@@ -270,9 +268,7 @@ GltfTake read_gltf_assimp(const std::string& path) {
       }
     }
   }
-  for (std::size_t k = 0; k < out.objects.size(); ++k) {
-    out.objects[k].prop = !out.objects[k].parent && !has_child[k];
-  }
+  mark_props(out.objects);
   return out;
 }
 

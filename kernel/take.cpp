@@ -1,5 +1,6 @@
 #include "kernel/take.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
@@ -10,6 +11,22 @@ double fps_from_frame_time(double frame_time) {
   const double raw = 1.0 / frame_time;
   const double snapped = std::round(raw);
   return std::abs(raw - snapped) <= 1e-4 * raw ? snapped : raw;
+}
+
+void mark_props(std::vector<Object>& objects) {
+  const std::size_t n = objects.size();
+  std::vector<std::size_t> root(n);     // the root of each object's hierarchy
+  std::vector<std::size_t> size(n, 0);  // objects per hierarchy, by root
+  for (std::size_t i = 0; i < n; ++i) {
+    assert(!objects[i].parent || *objects[i].parent < i);
+    root[i] = objects[i].parent ? root[*objects[i].parent] : i;
+    ++size[root[i]];
+  }
+  const std::size_t largest = n == 0 ? 0 : *std::max_element(size.begin(), size.end());
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t parts = size[root[i]];
+    objects[i].prop = parts == 1 || (parts <= kMaxPropParts && parts < largest);
+  }
 }
 
 std::optional<std::size_t> find_object(const Take& take, std::string_view name) {

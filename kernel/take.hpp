@@ -22,7 +22,8 @@ struct Object {
   std::string name;                   // unique within the take
   std::optional<std::size_t> parent;  // index into Take::objects; nullopt for a root
   std::size_t file = 0;               // index into Take::files
-  // A prop is an object outside any skeleton hierarchy: a root without child joints.
+  // A prop is an object outside any skeleton hierarchy (see mark_props): a root without
+  // child joints, or a part of a small articulated object beside a skeleton.
   bool prop = false;
   // World pose W_O(i) for every frame i: object (joint) coordinates to world, file units.
   std::vector<RigidTransform> world;
@@ -51,6 +52,16 @@ struct Take {
 // "Frame Time: 0.0333333" gives exactly 30 fps and 0.016667 gives 60; 29.97 stays 29.97.
 // frame_time > 0.
 double fps_from_frame_time(double frame_time);
+
+// The largest root hierarchy that is an articulated prop (a box and its lid, a laptop and
+// its screen: two or three parts in hand-object datasets), in objects; skeletons have more.
+constexpr std::size_t kMaxPropParts = 4;
+
+// Sets `prop` on the objects of one file (parents index into `objects` and come before
+// their children): on every object of a root hierarchy that is a single object, or that has
+// at most kMaxPropParts objects while another hierarchy of the file has more (an articulated
+// prop beside a skeleton). A skeleton, or a small hierarchy on its own, is not a prop.
+void mark_props(std::vector<Object>& objects);
 
 // Index of the object called `name`, or nullopt.
 std::optional<std::size_t> find_object(const Take& take, std::string_view name);

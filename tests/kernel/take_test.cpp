@@ -35,6 +35,47 @@ TEST(Take, DurationAndLookups) {
   EXPECT_TRUE(children_of(take, 1).empty());
 }
 
+// Objects of one file from their parents (-1: a root).
+std::vector<Object> hierarchy(const std::vector<int>& parents) {
+  std::vector<Object> objects(parents.size());
+  for (std::size_t i = 0; i < parents.size(); ++i) {
+    if (parents[i] >= 0) {
+      objects[i].parent = static_cast<std::size_t>(parents[i]);
+    }
+  }
+  mark_props(objects);
+  return objects;
+}
+
+std::vector<bool> props(const std::vector<Object>& objects) {
+  std::vector<bool> out;
+  for (const Object& o : objects) {
+    out.push_back(o.prop);
+  }
+  return out;
+}
+
+TEST(Take, PropsAreLoneRootsAndSmallHierarchiesBesideASkeleton) {
+  // A five-joint skeleton, a lone ball, a box with its lid.
+  EXPECT_EQ(props(hierarchy({-1, 0, 1, 1, 0, -1, -1, 6})),
+            (std::vector<bool>{false, false, false, false, false, true, true, true}));
+  // A lone root is a prop; a small skeleton on its own, or two of the same size, are not.
+  EXPECT_EQ(props(hierarchy({-1})), (std::vector<bool>{true}));
+  EXPECT_EQ(props(hierarchy({-1, 0})), (std::vector<bool>{false, false}));
+  EXPECT_EQ(props(hierarchy({-1, 0, 1, -1, 3, 4})), std::vector<bool>(6, false));
+  // A hierarchy of more than kMaxPropParts objects is a skeleton, whatever is beside it.
+  std::vector<int> parents{-1};
+  for (int k = 1; k < 10; ++k) {
+    parents.push_back(k - 1);
+  }
+  parents.push_back(-1);
+  for (std::size_t k = 1; k <= kMaxPropParts; ++k) {
+    parents.push_back(10);
+  }
+  std::vector<bool> expected(parents.size(), false);
+  EXPECT_EQ(props(hierarchy(parents)), expected);
+}
+
 TEST(RigidTransform, InverseAndComposition) {
   RigidTransform a;
   a.rotation = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();

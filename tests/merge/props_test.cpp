@@ -2,6 +2,8 @@
 // frames in which the object moves (no constraint of it against the world) are covered by
 // constraints between a hand and the object.
 
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -46,6 +48,58 @@ double hand_coverage(const Take& take, const std::string& prop) {
   }
   EXPECT_GT(moving, take.frames / 20) << "the prop should move in this take";
   return moving ? static_cast<double>(covered) / static_cast<double>(moving) : 0.0;
+}
+
+// One BVH file: an arm (Hips, Arm, Hand) swinging about Z, and a second ROOT, a box with a
+// hinged lid, carried rigidly in the hand while the lid opens. The box and its lid are an
+// articulated prop (mark_props): both are references by default.
+std::string arm_with_box_bvh(std::size_t frames) {
+  std::string t =
+      "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n"
+      " CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
+      " JOINT Arm\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "  JOINT Hand\n  {\n   OFFSET 0 30 0\n   CHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "   End Site\n   {\n    OFFSET 0 8 0\n   }\n  }\n }\n}\n"
+      "ROOT Box\n{\n OFFSET 0 0 0\n"
+      " CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
+      " JOINT Lid\n {\n  OFFSET 0 5 0\n  CHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "  End Site\n  {\n   OFFSET 10 0 0\n  }\n }\n}\n"
+      "MOTION\nFrames: " +
+      std::to_string(frames) + "\nFrame Time: 0.0083333\n";
+  constexpr double kPi = 3.14159265358979323846;
+  for (std::size_t f = 0; f < frames; ++f) {
+    const double a = 60.0 * static_cast<double>(f) / 120.0;    // degrees: the arm swings
+    const double lid = 45.0 * static_cast<double>(f) / 120.0;  // degrees: the lid opens
+    const double r = a * kPi / 180.0;
+    // Box origin: the hand's End Site, 38 cm up the rotated arm from the shoulder.
+    char line[256];
+    std::snprintf(line, sizeof line, "0 0 0 0 0 0 %.6f 0 0 0 0 0 %.6f %.6f 0 %.6f 0 0 0 0 %.6f\n",
+                  a, -38.0 * std::sin(r), 10.0 + 38.0 * std::cos(r), a, lid);
+    t += line;
+  }
+  return t;
+}
+
+TEST(Props, AHandCarriesAnArticulatedBoxFromAnExtraRoot) {
+  const test::TempFile file(arm_with_box_bvh(240), "arm_box.bvh");
+  const Take take = load_take({file.path()}, {Unit::cm});
+  for (const char* name : {"Hips", "Arm", "Hand"}) {
+    EXPECT_FALSE(take.objects[*find_object(take, name)].prop) << name;
+  }
+  for (const char* name : {"Box", "Lid"}) {
+    EXPECT_TRUE(take.objects[*find_object(take, name)].prop) << name;
+  }
+  const std::size_t hand = *find_object(take, "Hand"), box = *find_object(take, "Box"),
+                    lid = *find_object(take, "Lid");
+  const Detection d = detect_constraints(take, DetectionSettings{});
+  bool held = false, lid_still = false;
+  for (const Constraint& c : d.constraints) {
+    held |= c.object == hand && c.reference == box && c.kind == ConstraintKind::rigid &&
+            c.start == 0 && c.end + 1 == take.frames;
+    lid_still |= c.object == hand && c.reference == lid && c.kind == ConstraintKind::rigid;
+  }
+  EXPECT_TRUE(held) << "the hand holds the box on every frame";
+  EXPECT_FALSE(lid_still) << "the lid opens in the hand";
 }
 
 TEST(Props, ManipNetMugIsHeldWheneverItMoves) {
