@@ -24,14 +24,67 @@ double seconds(double ticks, double tps) {
   return ticks / tps;
 }
 
-// Index of the last key at or before t (keys sorted by time), clamped.
+// Index of the last key at or before t (keys sorted by time), clamped to 0: a binary
+// search, as every frame samples every channel.
 template <class Key>
 std::size_t key_before(const Key* keys, unsigned n, double t, double tps) {
-  std::size_t lo = 0;
-  while (lo + 1 < n && seconds(keys[lo + 1].mTime, tps) <= t) {
-    ++lo;
+  const Key* after = std::upper_bound(keys, keys + n, t, [tps](double time, const Key& key) {
+    return time < seconds(key.mTime, tps);
+  });
+  return after == keys ? 0 : static_cast<std::size_t>(after - keys) - 1;
+}
+
+// Appends the times of `keys` (seconds) to `out`, unless there is a single key: that is a
+// constant (Assimp also writes one for each path a channel does not animate) and says nothing
+// of the frames.
+template <class Key>
+void append_key_times(const Key* keys, unsigned n, double tps, std::vector<double>& out) {
+  for (unsigned k = 0; n > 1 && k < n; ++k) {
+    out.push_back(seconds(keys[k].mTime, tps));
   }
-  return lo;
+}
+
+// The frames of a take from the key times of all its channels (seconds, any order): the
+// grid first + k * dt on which every key lies, dt the smallest spacing of distinct times, to
+// 1 % of dt. A channel may skip frames (exporters drop keys an interpolation restores); the
+// frame times are the keys' own where a key falls on the frame. Empty when the keys lie on
+// no such grid or it would have more than 64 frames per distinct key time.
+std::vector<double> frame_grid(std::vector<double> keys) {
+  std::sort(keys.begin(), keys.end());
+  std::vector<double> distinct;
+  for (const double t : keys) {
+    // Times two float32 steps apart or less are one (channels may round a frame's time
+    // differently).
+    if (distinct.empty() || t - distinct.back() > std::max(1e-9, 2.4e-7 * std::abs(t))) {
+      distinct.push_back(t);
+    }
+  }
+  if (distinct.size() < 2) {
+    return {};
+  }
+  double dt = INFINITY;
+  for (std::size_t k = 1; k < distinct.size(); ++k) {
+    dt = std::min(dt, distinct[k] - distinct[k - 1]);
+  }
+  const double first = distinct.front();
+  const double span = (distinct.back() - first) / dt;
+  if (!(span <= 64.0 * static_cast<double>(distinct.size()))) {
+    return {};
+  }
+  const auto last = static_cast<std::size_t>(std::llround(span));
+  dt = (distinct.back() - first) / static_cast<double>(last);  // the grid, fitted end to end
+  std::vector<double> grid(last + 1);
+  for (std::size_t k = 0; k <= last; ++k) {
+    grid[k] = first + static_cast<double>(k) * dt;
+  }
+  for (const double t : distinct) {
+    const auto k = static_cast<std::size_t>(std::llround((t - first) / dt));
+    if (k > last || std::abs(t - grid[k]) > 0.01 * dt) {
+      return {};
+    }
+    grid[k] = t;
+  }
+  return grid;
 }
 
 template <class Key>
@@ -93,53 +146,34 @@ GltfTake read_gltf_assimp(const std::string& path) {
   }
   // Channels by node name, from every animation.
   std::map<std::string, Channel> channels;
-  const aiNodeAnim* longest = nullptr;
-  double longest_tps = 1.0;
+  std::vector<double> key_times;  // seconds, of every key of every channel
   for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
     const aiAnimation* anim = scene->mAnimations[a];
     const double tps = anim->mTicksPerSecond > 0 ? anim->mTicksPerSecond : 1.0;
     for (unsigned c = 0; c < anim->mNumChannels; ++c) {
       const aiNodeAnim* ch = anim->mChannels[c];
       channels[ch->mNodeName.C_Str()] = {ch, tps};
-      const unsigned n =
-          std::max({ch->mNumPositionKeys, ch->mNumRotationKeys, ch->mNumScalingKeys});
-      const unsigned best = longest
-                                ? std::max({longest->mNumPositionKeys, longest->mNumRotationKeys,
-                                            longest->mNumScalingKeys})
-                                : 0;
-      if (n > best) {
-        longest = ch;
-        longest_tps = tps;
-      }
+      append_key_times(ch->mPositionKeys, ch->mNumPositionKeys, tps, key_times);
+      append_key_times(ch->mRotationKeys, ch->mNumRotationKeys, tps, key_times);
+      append_key_times(ch->mScalingKeys, ch->mNumScalingKeys, tps, key_times);
     }
   }
-  // Frame times: the keys of the longest channel.
-  std::vector<double> times;
-  if (longest->mNumRotationKeys >= longest->mNumPositionKeys) {
-    for (unsigned k = 0; k < longest->mNumRotationKeys; ++k) {
-      times.push_back(seconds(longest->mRotationKeys[k].mTime, longest_tps));
-    }
-  } else {
-    for (unsigned k = 0; k < longest->mNumPositionKeys; ++k) {
-      times.push_back(seconds(longest->mPositionKeys[k].mTime, longest_tps));
-    }
+  if (!std::all_of(key_times.begin(), key_times.end(), [](double t) { return std::isfinite(t); })) {
+    throw InputError(path, 0, "a key time is not a finite number");
   }
-  if (times.size() < 2) {
-    throw InputError(path, 0, "fewer than two keys, expected an animation");
+  const auto [earliest, latest] = std::minmax_element(key_times.begin(), key_times.end());
+  if (key_times.empty() || !(*latest > *earliest)) {
+    throw InputError(path, 0, "fewer than two key times, expected an animation");
+  }
+  const std::vector<double> times = frame_grid(key_times);
+  if (times.empty()) {
+    throw InputError(path, 0,
+                     "key times lie on no regular grid of frames, expected keys at a frame rate"
+                     " (some frames may be skipped)");
   }
   GltfTake out;
   out.frames = times.size();
   out.frame_time = (times.back() - times.front()) / static_cast<double>(times.size() - 1);
-  if (!(out.frame_time > 0.0)) {
-    throw InputError(path, 0, "key times do not increase");
-  }
-  for (std::size_t k = 1; k < times.size(); ++k) {
-    if (std::abs(times[k] - times[k - 1] - out.frame_time) > 0.01 * out.frame_time) {
-      throw InputError(path, 0,
-                       "unevenly spaced keys near " + std::to_string(times[k]) +
-                           " s, expected one key per frame");
-    }
-  }
   // Which nodes are objects: animated ones and skin bones.
   std::set<std::string> bones;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {

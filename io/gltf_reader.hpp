@@ -10,7 +10,8 @@
 //
 // glTF stores keys as 32-bit floats; they are widened to double as read and every later step
 // (interpolation, forward kinematics) is in double. Frame times come from the file: the
-// frames are the key times of the channel with the most keys, which must be evenly spaced.
+// frames are the regular grid on which every key lies (the smallest key spacing; a channel
+// may skip frames, which are then interpolated), at the keys' own times.
 // World units are metres (glTF's unit). Node scales are factored out of the poses (they must
 // be uniform): positions stay in metres and the zones are scaled with their nodes.
 
@@ -31,7 +32,7 @@ struct GltfTake {
 // Objects are the nodes that are animated or are bones of a skin; an object's parent is its
 // nearest such ancestor. A root object without child objects is a prop; its zone spans its
 // meshes' bounding box. Throws InputError naming the file for anything Assimp cannot read,
-// a file without animation, unevenly spaced keys or a non-uniform scale.
+// a file without animation, keys on no regular grid or a non-uniform scale.
 GltfTake read_gltf(const std::string& path, std::size_t file_index);
 
 }  // namespace stillpoint
