@@ -2,6 +2,7 @@
 // frames in which the object moves (no constraint of it against the world) are covered by
 // constraints between a hand and the object.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -25,7 +26,28 @@ bool is_hand_part(const std::string& n) {
   return false;
 }
 
-// Fraction of the prop's moving frames covered by hand-prop constraints.
+// Frames on which the prop moves by its own speed: its origin faster than 5 cm/s or its
+// rotation faster than 30 degrees/s (central differences; the ends copy their neighbours).
+std::vector<bool> moving_by_speed(const Take& take, std::size_t p) {
+  const std::vector<RigidTransform>& w = take.objects[p].world;
+  std::vector<bool> out(take.frames, false);
+  for (std::size_t f = 1; f + 1 < take.frames; ++f) {
+    const double dt = 2.0 / take.fps;
+    const double speed =
+        (w[f + 1].translation - w[f - 1].translation).norm() * take.metres_per_unit / dt;
+    const Eigen::Matrix3d turn = w[f + 1].rotation * w[f - 1].rotation.transpose();
+    const double angle = std::acos(std::clamp((turn.trace() - 1.0) / 2.0, -1.0, 1.0));
+    out[f] = speed > 0.05 || angle / dt > 30.0 * 3.14159265358979323846 / 180.0;
+  }
+  if (take.frames > 2) {
+    out.front() = out[1];
+    out.back() = out[take.frames - 2];
+  }
+  return out;
+}
+
+// Fraction of the prop's moving frames covered by hand-prop constraints; "moving" is both
+// "no constraint of the prop against the world" and moving_by_speed: the smaller fraction.
 double hand_coverage(const Take& take, const std::string& prop) {
   const std::size_t p = *find_object(take, prop);
   const Detection d = detect_constraints(take, DetectionSettings{});
@@ -41,13 +63,21 @@ double hand_coverage(const Take& take, const std::string& prop) {
       (*mark)[f] = true;
     }
   }
-  std::size_t moving = 0, covered = 0;
+  const std::vector<bool> fast = moving_by_speed(take, p);
+  std::size_t moving = 0, covered = 0, moving_fast = 0, covered_fast = 0;
   for (std::size_t f = 0; f < take.frames; ++f) {
     moving += !still[f];
     covered += !still[f] && held[f];
+    moving_fast += fast[f];
+    covered_fast += fast[f] && held[f];
   }
   EXPECT_GT(moving, take.frames / 20) << "the prop should move in this take";
-  return moving ? static_cast<double>(covered) / static_cast<double>(moving) : 0.0;
+  EXPECT_GT(moving_fast, take.frames / 20) << "the prop should move in this take";
+  if (moving == 0 || moving_fast == 0) {
+    return 0.0;
+  }
+  return std::min(static_cast<double>(covered) / static_cast<double>(moving),
+                  static_cast<double>(covered_fast) / static_cast<double>(moving_fast));
 }
 
 // One BVH file: an arm (Hips, Arm, Hand) swinging about Z, and a second ROOT, a box with a
