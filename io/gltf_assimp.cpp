@@ -48,7 +48,8 @@ void append_key_times(const Key* keys, unsigned n, double tps, std::vector<doubl
 // grid first + k * dt on which every key lies, dt the smallest spacing of distinct times, to
 // 1 % of dt. A channel may skip frames (exporters drop keys an interpolation restores); the
 // frame times are the keys' own where a key falls on the frame. Empty when the keys lie on
-// no such grid or it would have more than 64 frames per distinct key time.
+// no such grid, or when it would have over 100 000 frames and over 64 per distinct key time
+// (a bound on what a file of that many keys can ask to allocate).
 std::vector<double> frame_grid(std::vector<double> keys) {
   std::sort(keys.begin(), keys.end());
   std::vector<double> distinct;
@@ -68,7 +69,7 @@ std::vector<double> frame_grid(std::vector<double> keys) {
   }
   const double first = distinct.front();
   const double span = (distinct.back() - first) / dt;
-  if (!(span <= 64.0 * static_cast<double>(distinct.size()))) {
+  if (!(span <= std::max(64.0 * static_cast<double>(distinct.size()), 100000.0))) {
     return {};
   }
   const auto last = static_cast<std::size_t>(std::llround(span));
