@@ -40,7 +40,7 @@ if(STILLPOINT_STATIC)
   set(MPFR_LIBRARIES ${STILLPOINT_mpfr_ARCHIVE} CACHE FILEPATH "" FORCE)
 endif()
 find_package(CGAL REQUIRED)
-find_package(Boost 1.74 REQUIRED)  # Boost.Graph's adjacency_list is header-only
+find_package(Boost 1.74 REQUIRED)  # Boost.Graph's CSR graph and its algorithms are header-only
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)

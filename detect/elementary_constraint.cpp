@@ -30,7 +30,7 @@ bool cylinder_meets_zone(const Eigen::Vector3d& a, const Eigen::Vector3d& u, dou
 }  // namespace
 
 double ElementaryConstraint::angle() const {
-  return 2.0 * std::atan2(half_angle_sine, half_angle_cosine);
+  return angle_from_half(half_angle_sine, half_angle_cosine);
 }
 
 std::vector<ElementaryConstraint> elementary_constraints(const std::vector<RigidTransform>& poses,

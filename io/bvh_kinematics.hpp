@@ -17,8 +17,8 @@ namespace stillpoint {
 RigidTransform bvh_local_transform(const BvhJoint& joint, const double* values);
 
 // One object per ROOT or JOINT, in file order, with world poses for every frame, zones of
-// interest (joint origin, child OFFSETs, End Sites) and the prop flag (a ROOT without child
-// joints). Object::file is set to `file_index`; parents index into the returned vector.
+// interest (joint origin, child OFFSETs, End Sites) and the prop flag (mark_props in
+// kernel/take.hpp). Object::file is set to `file_index`; parents index into the returned vector.
 // Frames are posed on up to `threads` threads (0: one per CPU) when there are many; the poses
 // do not depend on it.
 std::vector<Object> bvh_objects(const BvhFile& file, std::size_t file_index,

@@ -394,9 +394,7 @@ class Parser {
     }
     cuts.push_back(end_);
     const std::size_t c = file.channel_count;
-    // Every value takes at least two bytes (a digit and a separator, but for the last).
-    const auto most_frames = [&](std::size_t n) { return n / (2 * c) + 1; };
-    if (file.frames > most_frames(bytes)) {
+    if (file.frames > frames_that_fit(bytes, c)) {
       return false;  // cannot hold 'Frames:'; parse_values says so
     }
     // Reserved here, on the calling thread (whose heap is in huge pages, see
@@ -405,7 +403,7 @@ class Parser {
     parts[0].reserve(file.frames * c);
     for (std::size_t k = 1; k < slices; ++k) {
       const auto n = static_cast<std::size_t>(cuts[k + 1] - cuts[k]);
-      parts[k].reserve(std::min(file.frames, most_frames(n)) * c);
+      parts[k].reserve(std::min(file.frames, frames_that_fit(n, c)) * c);
     }
     std::vector<char> ok(slices, 0);
     parallel_for(slices, slices, [&](std::size_t k) {
@@ -429,6 +427,12 @@ class Parser {
     }
     p_ = end_;
     return true;
+  }
+
+  // The most frames of c values `bytes` of text can hold: every value takes at least two
+  // bytes (a digit and a separator, but for the last).
+  static std::size_t frames_that_fit(std::size_t bytes, std::size_t c) {
+    return bytes / (2 * c) + 1;
   }
 
   // What can be wrong with a line of motion data.
@@ -498,9 +502,8 @@ class Parser {
 
   void parse_values(BvhFile& file) {
     const std::size_t c = file.channel_count;
-    // Every value takes at least two bytes, so the file size bounds the allocation whatever
-    // 'Frames:' claims.
-    const std::size_t fit = static_cast<std::size_t>(end_ - p_) / (2 * c) + 1;
+    // The text bounds the allocation whatever 'Frames:' claims.
+    const std::size_t fit = frames_that_fit(static_cast<std::size_t>(end_ - p_), c);
     file.values.reserve(std::min(file.frames, fit) * c);
     std::size_t last_line = line_;  // line of the last frame read
     const std::string count = std::to_string(c);

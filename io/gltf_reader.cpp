@@ -81,6 +81,31 @@ struct Fd {
   }
 };
 
+// Reads `fd` to its end into `out`; false when `seconds` pass first. A read error ends the
+// reading like the end of the stream: the decoder then finds the stream incomplete.
+bool read_all_within(int fd, double seconds, std::string& out) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  char buf[1 << 16];
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      return false;
+    }
+    pollfd pfd{fd, POLLIN, 0};
+    const int ready = poll(&pfd, 1, static_cast<int>(std::min<long long>(left.count(), INT_MAX)));
+    if (ready == 0 || (ready < 0 && errno == EINTR)) {
+      continue;
+    }
+    const ssize_t n = ready < 0 ? -1 : read(fd, buf, sizeof buf);
+    if (n > 0) {
+      out.append(buf, static_cast<std::size_t>(n));
+    } else if (n == 0 || errno != EINTR) {
+      return true;
+    }
+  }
+}
+
 }  // namespace
 
 GltfTake read_gltf(const std::string& path, std::size_t file_index) {
@@ -111,39 +136,15 @@ GltfTake read_gltf(const std::string& path, std::size_t file_index) {
   close(write_end.fd);
   write_end.fd = -1;
   std::string bytes;
-  char buf[1 << 16];
   const double limit = time_limit();
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit);
-  bool timed_out = false;
-  for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) {
-      timed_out = true;
-      break;
-    }
-    pollfd pfd{read_end.fd, POLLIN, 0};
-    const int ready = poll(&pfd, 1, static_cast<int>(std::min<long long>(left.count(), INT_MAX)));
-    if (ready < 0 && errno == EINTR) {
-      continue;
-    }
-    if (ready == 0) {
-      continue;  // the deadline is checked above
-    }
-    const ssize_t n = ready < 0 ? -1 : read(read_end.fd, buf, sizeof buf);
-    if (n > 0) {
-      bytes.append(buf, static_cast<std::size_t>(n));
-    } else if (n == 0 || errno != EINTR) {
-      break;
-    }
-  }
-  if (timed_out) {
+  const bool finished = read_all_within(read_end.fd, limit, bytes);
+  if (!finished) {
     kill(pid, SIGKILL);
   }
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  if (timed_out) {
+  if (!finished) {
     char seconds[32];
     std::snprintf(seconds, sizeof seconds, "%g", limit);
     throw InputError(path, 0,

@@ -126,10 +126,10 @@ GltfTake read_gltf_stream(std::string_view bytes, const std::string& path) {
   GltfTake take;
   take.frames = static_cast<std::size_t>(in.get<std::uint64_t>());
   take.frame_time = in.get<double>();
-  const std::size_t pose_bytes = take.frames * kPoseBytes;
   if (take.frames > bytes.size() / kPoseBytes) {
     in.fail();
   }
+  const std::size_t pose_bytes = take.frames * kPoseBytes;
   // An object takes at least its name length, parent, prop, zone count and poses.
   const std::size_t objects = in.count(8 + 8 + 1 + 8 + pose_bytes);
   take.objects.resize(objects);

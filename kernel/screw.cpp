@@ -6,8 +6,12 @@
 
 namespace stillpoint {
 
+double angle_from_half(double half_sine, double half_cosine) {
+  return 2.0 * std::atan2(half_sine, half_cosine);
+}
+
 double Screw::angle() const {
-  return 2.0 * std::atan2(half_angle_sine, half_angle_cosine);
+  return angle_from_half(half_angle_sine, half_angle_cosine);
 }
 
 Screw decompose_screw(const RigidTransform& motion, const Eigen::Vector3d& centre) {

@@ -24,6 +24,9 @@ struct Screw {
   bool axis_defined = false;
 };
 
+// The angle theta in [0, pi] whose half has this sine and cosine (both >= 0), radians.
+double angle_from_half(double half_sine, double half_cosine);
+
 // Decomposes x -> R x + t. Below 120 degrees the axis and sin(theta/2) come from the skew part
 // of R, accurate near theta = 0; above, from the unit quaternion, accurate near theta = pi. The
 // axis is undefined when sin(theta/2) < 1e-12. At theta = pi the axis sign is arbitrary (the line

@@ -83,11 +83,8 @@ std::vector<TemporalComponent> temporal_components(
     c.last = v;
     c.lines += is_line(elementary[v]);
   }
-  for (auto [it, end] = boost::edges(g); it != end; ++it) {
-    const std::size_t a = boost::source(*it, g), b = boost::target(*it, g);
-    if (a < b && g[*it] == TemporalEdge::intersection) {  // each edge once
-      ++out[id[a]].intersections;
-    }
+  for (std::size_t v = 0; v + 1 < n; ++v) {  // each edge once, from its first vertex
+    out[id[v]].intersections += next[v] == TemporalEdge::intersection;
   }
   // Edges only join neighbours, so each component is a run; order the runs by step.
   std::sort(out.begin(), out.end(), [](const TemporalComponent& a, const TemporalComponent& b) {

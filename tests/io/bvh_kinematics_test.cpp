@@ -79,12 +79,6 @@ TEST(BvhKinematics, MatchesIndependentForwardKinematicsOnTheBundledTake) {
   }
 }
 
-}  // namespace
-}  // namespace stillpoint
-
-namespace stillpoint {
-namespace {
-
 TEST(BvhKinematics, PosesDoNotDependOnTheThreadCount) {
   const BvhFile f = read_bvh(test::bundled_take());
   const std::vector<Object> one = bvh_objects(f, 0, 1);

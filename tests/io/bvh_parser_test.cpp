@@ -205,12 +205,6 @@ TEST(BvhParser, ReadErrorsNameTheFile) {
   EXPECT_EQ(read_bvh(tmp.path()).frames, 2u);
 }
 
-}  // namespace
-}  // namespace stillpoint
-
-namespace stillpoint {
-namespace {
-
 // A take big enough to be read in slices: `frames` frames of 9 channels, with an optional
 // defect on one line (the middle of the data, where the slices meet, is the hard place).
 std::string big_bvh(std::size_t frames, std::size_t defect_frame, const std::string& defect) {

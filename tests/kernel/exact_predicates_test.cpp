@@ -1,6 +1,7 @@
 #include "kernel/exact_predicates.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -23,44 +24,57 @@ TEST(ExactPredicates, DistanceOnTheBoundaryIsExact) {
   EXPECT_FALSE(within_distance({2e-200, 0, 0}, {0, 0, 0}, 1e-200));
 }
 
+// Checks an inline filter against its exact path at radius r and the doubles on either side
+// of it; returns how many of the three answers differ from that at 1.000001 r (are near the
+// boundary, where the filter must hand over to the exact path).
+template <class Inline, class Exact>
+int expect_agreement_at(double r, const Inline& inline_pred, const Exact& exact_pred, int i) {
+  int near_boundary = 0;
+  for (int k = 0; k < 3; ++k) {
+    r = std::nextafter(r, k == 1 ? 0.0 : INFINITY);
+    EXPECT_EQ(inline_pred(r), exact_pred(r)) << i;
+    near_boundary += inline_pred(r) != inline_pred(1.000001 * r);
+  }
+  return near_boundary;
+}
+
+// Random points at scales from micrometres to kilometres, far from the origin.
+struct RandomPoints {
+  std::mt19937_64 rng;
+  std::uniform_real_distribution<double> u{-1.0, 1.0};
+  explicit RandomPoints(std::uint64_t seed) : rng(seed) {}
+  V unit() { return V(u(rng), u(rng), u(rng)); }
+  static double scale(int i) { return std::pow(10.0, -6 + (i % 10)); }
+};
+
 TEST(ExactPredicates, InlineDistanceFilterAgreesWithTheExactPath) {
-  // Radii at, just inside and just outside the rounded distance, at scales from micrometres
-  // to kilometres and far from the origin: the inline filter must never decide differently.
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  // Radii at, just inside and just outside the rounded distance: the inline filter must
+  // never decide differently.
+  RandomPoints pts(7);
   int near_boundary = 0;
   for (int i = 0; i < 20000; ++i) {
-    const double scale = std::pow(10.0, -6 + (i % 10));
-    const V base = V(u(rng), u(rng), u(rng)) * 1e3;
-    const V p = base + V(u(rng), u(rng), u(rng)) * scale;
-    const V q = base + V(u(rng), u(rng), u(rng)) * scale;
-    double r = (p - q).norm();
-    for (int k = 0; k < 3; ++k) {
-      r = std::nextafter(r, k == 1 ? 0.0 : INFINITY);
-      EXPECT_EQ(within_distance(p, q, r), within_distance_exact(p, q, r)) << i;
-      near_boundary += within_distance(p, q, r) != within_distance(p, q, 1.000001 * r);
-    }
+    const V base = pts.unit() * 1e3;
+    const V p = base + pts.unit() * RandomPoints::scale(i);
+    const V q = base + pts.unit() * RandomPoints::scale(i);
+    near_boundary +=
+        expect_agreement_at((p - q).norm(), [&](double r) { return within_distance(p, q, r); },
+                            [&](double r) { return within_distance_exact(p, q, r); }, i);
   }
   EXPECT_GT(near_boundary, 0);
 }
 
 TEST(ExactPredicates, InlinePointLineFilterAgreesWithTheExactPath) {
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  RandomPoints pts(11);
   int near_boundary = 0;
   for (int i = 0; i < 20000; ++i) {
-    const double scale = std::pow(10.0, -6 + (i % 10));
-    const V base = V(u(rng), u(rng), u(rng)) * 1e3;
-    const V a = base + V(u(rng), u(rng), u(rng)) * scale;
-    const V dir = V(u(rng), u(rng), u(rng)) * std::pow(10.0, -3 + (i % 7));
-    const V p = base + V(u(rng), u(rng), u(rng)) * scale;
-    double r = (p - a).cross(dir).norm() / dir.norm();
-    for (int k = 0; k < 3; ++k) {
-      r = std::nextafter(r, k == 1 ? 0.0 : INFINITY);
-      EXPECT_EQ(point_line_within(p, a, dir, r), point_line_within_exact(p, a, dir, r)) << i;
-      near_boundary +=
-          point_line_within(p, a, dir, r) != point_line_within(p, a, dir, 1.000001 * r);
-    }
+    const V base = pts.unit() * 1e3;
+    const V a = base + pts.unit() * RandomPoints::scale(i);
+    const V dir = pts.unit() * std::pow(10.0, -3 + (i % 7));
+    const V p = base + pts.unit() * RandomPoints::scale(i);
+    near_boundary +=
+        expect_agreement_at((p - a).cross(dir).norm() / dir.norm(),
+                            [&](double r) { return point_line_within(p, a, dir, r); },
+                            [&](double r) { return point_line_within_exact(p, a, dir, r); }, i);
   }
   EXPECT_GT(near_boundary, 0);
   EXPECT_TRUE(point_line_within({1, 1, 0}, {0, 0, 0}, {0, 0, 0}, 2.0));  // a zero direction
