@@ -13,6 +13,6 @@ target_link_libraries(stillpoint PRIVATE stillpoint_cli)
 add_dependencies(stillpoint stillpoint-gltf)
 if(STILLPOINT_STATIC)
   # Static: no dynamic loader, relocations or shared libraries to page in at every start
-  # (about 1.5 ms of the 10 ms budget for a 500-frame take; docs/benchmarks.md).
+  # (about 2 ms of the 10 ms budget for a 500-frame take; docs/benchmarks.md).
   target_link_options(stillpoint PRIVATE -static)
 endif()

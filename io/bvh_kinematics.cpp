@@ -86,7 +86,7 @@ std::vector<Object> bvh_objects(const BvhFile& file, std::size_t file_index, std
   mark_props(objects);
   // Frames are independent: blocks of them in parallel. Joints are in depth-first order, so
   // a parent's pose is ready before its children's.
-  // A thread per 25 000 joint-frames: below that, starting one costs more than it saves.
+  // A thread per 25 000 joint-frames, as for detection (merge/detect_constraints.cpp).
   constexpr std::size_t kMinJointFrames = 25000;
   const std::size_t blocks = thread_count(threads, n * file.frames, kMinJointFrames);
   parallel_for(blocks, blocks, [&](std::size_t b) {

@@ -7,10 +7,10 @@
 // The first exception thrown by a body is rethrown on the calling thread once every thread
 // has stopped; indices not yet started are skipped.
 //
-// Why not oneTBB here: Debian ships oneTBB as a shared library only. Loading it (and the
-// shared libstdc++ it needs) costs about 3 ms of page faults and relocations per process on
-// the project's VMs, a third of the 10 ms budget for a whole 500-frame take (issue 6,
-// docs/benchmarks.md), and the work here is a flat loop over a few dozen to a few thousand
+// Why not oneTBB here: Debian ships oneTBB as a shared library only, and the stillpoint
+// program is linked statically, which saves about 2 ms of loading and relocation per process
+// on the project's VMs, a fifth of the 10 ms budget for a whole 500-frame take (issue 6,
+// docs/benchmarks.md). The work here is a flat loop over a few dozen to a few thousand
 // independent items, which std::thread and one atomic counter serve fully.
 
 #include <algorithm>

@@ -30,8 +30,9 @@ Detection detect_constraints(const Take& take, const DetectionSettings& settings
   d.pairs = pairs.size();
   std::vector<std::vector<Constraint>> per_pair(pairs.size());
   std::vector<std::size_t> elementary_count(pairs.size(), 0);
-  // A thread for every 25 000 pair-frames: below that, starting one costs more than it saves
-  // (docs/benchmarks.md).
+  // A thread for every 25 000 pair-frames. Set when a thread's first allocations cost page
+  // faults; since its heap is in huge pages too, a second thread also pays below that (the
+  // 500-frame walk, 15 500 pair-frames: docs/benchmarks.md).
   constexpr std::size_t kPairFramesPerThread = 25000;
   const std::size_t workers =
       thread_count(threads, pairs.size() * take.frames, kPairFramesPerThread);
