@@ -7,7 +7,7 @@
 // trimmed, whose 2 MiB-aligned part is advised for transparent huge pages (MADV_HUGEPAGE):
 // a huge page is one fault. Memory that is freed is reused without new faults. The threads
 // of parallel_for allocate from their own glibc arenas; each arena's heap is advised the
-// same way when a thread first starts on it (kernel/parallel_for.hpp's worker_start_hook).
+// same way when a thread first starts on it (kernel/worker_pool.hpp's worker_start_hook).
 //
 // It only changes where memory comes from, never what is computed. It does nothing where
 // it does not apply (not Linux with glibc, sanitizer builds, transparent huge pages off),

@@ -23,7 +23,9 @@
 #include "io/input_error.hpp"
 #include "io/take_loader.hpp"
 #include "io/take_summary_writer.hpp"
+#include "kernel/parallel_for.hpp"
 #include "kernel/unit.hpp"
+#include "kernel/worker_pool.hpp"
 #include "merge/detect_constraints.hpp"
 
 namespace stillpoint {
@@ -97,6 +99,8 @@ int run_info(const TakeArgs& args, std::ostream& out) {
 }
 
 int run_detect(const TakeArgs& args, const DetectionSettings& settings, std::ostream& out) {
+  // The detection's threads start while the files are read (kernel/worker_pool.hpp).
+  start_workers(thread_count(args.threads) - 1);
   const Take take = load_take(args.files, load_options(args));
   const Detection d = detect_constraints(take, settings, args.threads);
   const DetectionCounts counts{d.pairs, d.elementary};

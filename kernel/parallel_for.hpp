@@ -1,6 +1,7 @@
 #pragma once
 // parallel_for(count, threads, body): body(i) for every i in [0, count), on up to `threads`
-// threads (0: one per hardware thread), the calling thread included. Indices are handed out
+// threads (0: one per hardware thread), the calling thread and the process's workers
+// (kernel/worker_pool.hpp). Indices are handed out
 // one at a time in increasing order, so uneven work (one long pair among short ones) still
 // balances. Results written by index are independent of the thread count.
 //
@@ -11,16 +12,16 @@
 // program is linked statically, which saves about 2 ms of loading and relocation per process
 // on the project's VMs, a fifth of the 10 ms budget for a whole 500-frame take (issue 6,
 // docs/benchmarks.md). The work here is a flat loop over a few dozen to a few thousand
-// independent items, which std::thread and one atomic counter serve fully.
+// independent items, which a few kept threads and one atomic counter serve fully.
 
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <exception>
 #include <mutex>
-#include <system_error>
 #include <thread>
-#include <vector>
+
+#include "kernel/worker_pool.hpp"
 
 #ifdef __linux__
 #include <sched.h>
@@ -49,11 +50,6 @@ inline std::size_t thread_count(std::size_t requested, std::size_t work, std::si
   return std::min(thread_count(requested), 1 + work / per_thread);
 }
 
-// Called first on every thread parallel_for starts (not on the calling thread), when set:
-// the program's memory set-up (cli/process_memory.hpp) prepares the thread's heap there.
-// It must not affect what any body computes.
-inline void (*worker_start_hook)() = nullptr;
-
 template <class Body>
 void parallel_for(std::size_t count, std::size_t threads, Body&& body) {
   const std::size_t n = std::min(thread_count(threads), count);
@@ -61,7 +57,7 @@ void parallel_for(std::size_t count, std::size_t threads, Body&& body) {
   std::atomic<bool> failed{false};
   std::exception_ptr error;
   std::mutex error_mutex;
-  const auto work = [&] {
+  auto work = [&] {
     for (std::size_t i = next++; i < count && !failed; i = next++) {
       try {
         body(i);
@@ -74,23 +70,11 @@ void parallel_for(std::size_t count, std::size_t threads, Body&& body) {
       }
     }
   };
-  std::vector<std::thread> pool;
-  pool.reserve(n > 0 ? n - 1 : 0);
-  for (std::size_t t = 1; t < n; ++t) {
-    try {
-      pool.emplace_back([&work] {
-        if (worker_start_hook != nullptr) {
-          worker_start_hook();
-        }
-        work();
-      });
-    } catch (const std::system_error&) {
-      break;  // no more threads to be had: the ones running share the work
-    }
-  }
-  work();
-  for (std::thread& t : pool) {
-    t.join();
+  if (n > 1) {
+    const WorkerTask task{[](void* w) { (*static_cast<decltype(work)*>(w))(); }, &work};
+    run_with_workers(n - 1, task);
+  } else {
+    work();
   }
   if (error) {
     std::rethrow_exception(error);

@@ -30,10 +30,10 @@ Detection detect_constraints(const Take& take, const DetectionSettings& settings
   d.pairs = pairs.size();
   std::vector<std::vector<Constraint>> per_pair(pairs.size());
   std::vector<std::size_t> elementary_count(pairs.size(), 0);
-  // A thread for every 25 000 pair-frames. Set when a thread's first allocations cost page
-  // faults; since its heap is in huge pages too, a second thread also pays below that (the
+  // A thread for every 1 000 pair-frames: with the workers started while the files are read
+  // and their heaps in huge pages, a second thread pays from a few hundred frames on (the
   // 500-frame walk, 15 500 pair-frames: docs/benchmarks.md).
-  constexpr std::size_t kPairFramesPerThread = 25000;
+  constexpr std::size_t kPairFramesPerThread = 1000;
   const std::size_t workers =
       thread_count(threads, pairs.size() * take.frames, kPairFramesPerThread);
   parallel_for(pairs.size(), workers, [&](std::size_t k) {

@@ -9,6 +9,7 @@ add_executable(stillpoint_tests
   kernel/unit_guess_test.cpp
   kernel/screw_test.cpp
   kernel/exact_predicates_test.cpp
+  kernel/parallel_for_test.cpp
   detect/elementary_constraint_test.cpp
   merge/determinism_test.cpp
   merge/temporal_graph_test.cpp

@@ -1,0 +1,129 @@
+#include "kernel/worker_pool.hpp"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <system_error>
+#include <thread>
+
+namespace stillpoint {
+namespace {
+
+// One task being run: the workers engaged in it count down as they return from it.
+struct Job {
+  WorkerTask task;
+  std::atomic<std::size_t> pending{0};
+  std::mutex mutex;
+  std::condition_variable finished;
+};
+
+struct Worker {
+  std::atomic<bool> claimed{false};  // by a caller of run_with_workers, until the job is done
+  std::atomic<Job*> job{nullptr};    // set (under `mutex`) by the caller that claimed it
+  std::mutex mutex;
+  std::condition_variable wake;
+  std::thread thread;
+
+  void loop() {
+    if (worker_start_hook != nullptr) {
+      worker_start_hook();
+    }
+    const auto ready = [this] { return job.load(std::memory_order_acquire) != nullptr; };
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        wake.wait(lock, ready);
+      }
+      Job* j = job.load(std::memory_order_acquire);
+      j->task.fn(j->task.context);
+      job.store(nullptr, std::memory_order_relaxed);
+      // Idle before the job is done, so that a loop right after this one finds the worker
+      // free; a new job waits in `job` until this block is left.
+      claimed.store(false, std::memory_order_release);
+      {
+        // Under the job's mutex: the caller takes it before it returns, so the job outlives
+        // this block.
+        const std::lock_guard<std::mutex> lock(j->mutex);
+        j->pending.fetch_sub(1, std::memory_order_release);
+        j->finished.notify_one();
+      }
+    }
+  }
+};
+
+class Pool {
+ public:
+  void start(std::size_t count) {
+    count = std::min(count, kMaxWorkers);
+    if (count_.load(std::memory_order_acquire) >= count) {
+      return;
+    }
+    const std::lock_guard<std::mutex> lock(start_mutex_);
+    for (std::size_t i = count_.load(std::memory_order_relaxed); i < count; ++i) {
+      auto w = std::make_unique<Worker>();
+      try {
+        w->thread = std::thread([raw = w.get()] { raw->loop(); });
+      } catch (const std::system_error&) {
+        return;  // no more threads to be had: the ones running share the work
+      }
+      workers_[i] = std::move(w);
+      count_.store(i + 1, std::memory_order_release);
+    }
+  }
+
+  void run(std::size_t helpers, const WorkerTask& task) {
+    if (helpers > 0) {
+      start(helpers);
+    }
+    Job job;
+    job.task = task;
+    const std::size_t n = count_.load(std::memory_order_acquire);
+    std::size_t engaged = 0;
+    for (std::size_t i = 0; i < n && engaged < helpers; ++i) {
+      Worker& w = *workers_[i];
+      bool idle = false;
+      if (!w.claimed.compare_exchange_strong(idle, true, std::memory_order_acq_rel)) {
+        continue;
+      }
+      job.pending.fetch_add(1, std::memory_order_relaxed);
+      ++engaged;
+      {
+        const std::lock_guard<std::mutex> lock(w.mutex);
+        w.job.store(&job, std::memory_order_release);
+      }
+      w.wake.notify_one();
+    }
+    task.fn(task.context);
+    if (engaged > 0) {
+      std::unique_lock<std::mutex> lock(job.mutex);
+      job.finished.wait(lock,
+                        [&job] { return job.pending.load(std::memory_order_acquire) == 0; });
+    }
+  }
+
+ private:
+  std::mutex start_mutex_;
+  std::array<std::unique_ptr<Worker>, kMaxWorkers> workers_;
+  std::atomic<std::size_t> count_{0};  // workers_[0, count_) are started
+};
+
+// Never destroyed: at exit the workers sleep, and the process ends them.
+Pool& pool() {
+  static Pool* p = new Pool;
+  return *p;
+}
+
+}  // namespace
+
+void start_workers(std::size_t count) {
+  pool().start(count);
+}
+
+void run_with_workers(std::size_t helpers, const WorkerTask& task) {
+  pool().run(helpers, task);
+}
+
+}  // namespace stillpoint
