@@ -99,8 +99,7 @@ class Pool {
     task.fn(task.context);
     if (engaged > 0) {
       std::unique_lock<std::mutex> lock(job.mutex);
-      job.finished.wait(lock,
-                        [&job] { return job.pending.load(std::memory_order_acquire) == 0; });
+      job.finished.wait(lock, [&job] { return job.pending.load(std::memory_order_acquire) == 0; });
     }
   }
 

@@ -124,8 +124,8 @@ TEST(WorkerPool, NoHelpersRunsTheTaskOnTheCaller) {
   struct Context {
     std::thread::id id;
   } context;
-  run_with_workers(0, {[](void* c) { static_cast<Context*>(c)->id = std::this_thread::get_id(); },
-                       &context});
+  run_with_workers(
+      0, {[](void* c) { static_cast<Context*>(c)->id = std::this_thread::get_id(); }, &context});
   EXPECT_EQ(context.id, std::this_thread::get_id());
 }
 
