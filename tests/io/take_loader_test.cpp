@@ -69,6 +69,24 @@ TEST(TakeLoader, FilesThatDoNotShareAClockAreRejected) {
   }
 }
 
+TEST(TakeLoader, FrameTimesWrittenWithDifferentPrecisionAreOneClock) {
+  // ManipNet writes 0.008333334, CMU conversions 0.0083333: both 120 fps.
+  std::string a_text = small_bvh();
+  a_text.replace(a_text.find("0.0333333"), 9, "0.0083333");
+  std::string b_text = small_bvh("WRIST");
+  b_text.replace(b_text.find("0.0333333"), 9, "0.008333334");
+  const TempFile a(a_text, "body.bvh");
+  const TempFile b(b_text, "hand.bvh");
+  const Take take = load_take({a.path(), b.path()}, {Unit::cm});
+  EXPECT_EQ(take.fps, 120.0);
+  EXPECT_EQ(take.objects.size(), 4u);
+  // 120 against 119.5 fps is not rounding.
+  std::string c_text = small_bvh("WRIST");
+  c_text.replace(c_text.find("0.0333333"), 9, "0.0083682");
+  const TempFile c(c_text, "other.bvh");
+  EXPECT_THROW(load_take({a.path(), c.path()}, {Unit::cm}), InputError);
+}
+
 TEST(TakeLoader, UnsupportedExtension) {
   const TempFile a(small_bvh(), "a.txt");
   EXPECT_THROW(load_take({a.path()}), InputError);
