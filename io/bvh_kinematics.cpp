@@ -84,12 +84,14 @@ std::vector<Object> bvh_objects(const BvhFile& file, std::size_t file_index, std
     }
   }
   mark_props(objects);
-  // Frames are independent: blocks of them in parallel. Joints are in depth-first order, so
-  // a parent's pose is ready before its children's.
-  // A thread per 25 000 joint-frames, as for detection (merge/detect_constraints.cpp).
+  // Frames are independent: blocks of them in parallel, several per thread (a thread that
+  // starts late takes fewer). Joints are in depth-first order, so a parent's pose is ready
+  // before its children's. A thread per 25 000 joint-frames.
   constexpr std::size_t kMinJointFrames = 25000;
-  const std::size_t blocks = thread_count(threads, n * file.frames, kMinJointFrames);
-  parallel_for(blocks, blocks, [&](std::size_t b) {
+  constexpr std::size_t kBlocksPerThread = 8;
+  const std::size_t workers = thread_count(threads, n * file.frames, kMinJointFrames);
+  const std::size_t blocks = workers > 1 ? std::min(file.frames, kBlocksPerThread * workers) : 1;
+  parallel_for(blocks, workers, [&](std::size_t b) {
     const std::size_t first = file.frames * b / blocks;
     const std::size_t last = file.frames * (b + 1) / blocks;
     for (std::size_t f = first; f < last; ++f) {

@@ -375,16 +375,19 @@ class Parser {
     }
   }
 
-  // The motion data in slices of whole lines, one per thread, when it is large and regular
-  // (every line one frame, or blank). Returns false, having changed nothing, for anything
-  // else, and parse_values then reads it serially and reports the first error precisely.
+  // The motion data in slices of whole lines, several per thread (a thread that starts late
+  // takes fewer), when it is large and regular (every line one frame, or blank). Returns
+  // false, having changed nothing, for anything else, and parse_values then reads it serially
+  // and reports the first error precisely.
   bool parse_values_in_parallel(BvhFile& file) {
     constexpr std::size_t kMinBytes = std::size_t{1} << 20;  // below, threads cost more
+    constexpr std::size_t kSlicesPerThread = 4;
     const std::size_t bytes = static_cast<std::size_t>(end_ - p_);
-    const std::size_t slices = thread_count(threads_, bytes, kMinBytes);
-    if (slices < 2) {
+    const std::size_t threads = thread_count(threads_, bytes, kMinBytes);
+    if (threads < 2) {
       return false;
     }
+    const std::size_t slices = kSlicesPerThread * threads;
     std::vector<const char*> cuts{p_};
     for (std::size_t k = 1; k < slices; ++k) {
       const char* m = p_ + bytes / slices * k;
@@ -406,7 +409,7 @@ class Parser {
       parts[k].reserve(std::min(file.frames, frames_that_fit(n, c)) * c);
     }
     std::vector<char> ok(slices, 0);
-    parallel_for(slices, slices, [&](std::size_t k) {
+    parallel_for(slices, threads, [&](std::size_t k) {
       std::size_t line = 0, last_line = 0;  // not needed: errors are parse_values' to report
       ok[k] = scan_values(cuts[k], cuts[k + 1], c, file.frames, parts[k], line, last_line,
                           [](Defect, std::size_t, std::string_view, std::errc) { return false; });
