@@ -75,26 +75,34 @@ class Pool {
   }
 
   void run(std::size_t helpers, const WorkerTask& task) {
-    if (helpers > 0) {
-      start(helpers);
-    }
     Job job;
     job.task = task;
-    const std::size_t n = count_.load(std::memory_order_acquire);
     std::size_t engaged = 0;
-    for (std::size_t i = 0; i < n && engaged < helpers; ++i) {
-      Worker& w = *workers_[i];
-      bool idle = false;
-      if (!w.claimed.compare_exchange_strong(idle, true, std::memory_order_acq_rel)) {
-        continue;
+    std::size_t i = 0;  // workers_[0, i) were tried
+    while (engaged < helpers) {
+      const std::size_t n = count_.load(std::memory_order_acquire);
+      for (; i < n && engaged < helpers; ++i) {
+        Worker& w = *workers_[i];
+        bool idle = false;
+        if (!w.claimed.compare_exchange_strong(idle, true, std::memory_order_acq_rel)) {
+          continue;  // busy with another task
+        }
+        job.pending.fetch_add(1, std::memory_order_relaxed);
+        ++engaged;
+        {
+          const std::lock_guard<std::mutex> lock(w.mutex);
+          w.job.store(&job, std::memory_order_release);
+        }
+        w.wake.notify_one();
       }
-      job.pending.fetch_add(1, std::memory_order_relaxed);
-      ++engaged;
-      {
-        const std::lock_guard<std::mutex> lock(w.mutex);
-        w.job.store(&job, std::memory_order_release);
+      if (engaged == helpers) {
+        break;
       }
-      w.wake.notify_one();
+      // Too few idle workers (a loop inside a loop): more, as many as are missing.
+      start(n + helpers - engaged);
+      if (count_.load(std::memory_order_acquire) == n) {
+        break;  // no more to be had
+      }
     }
     task.fn(task.context);
     if (engaged > 0) {

@@ -32,10 +32,10 @@ inline void (*worker_start_hook)() = nullptr;
 // threads). Calling it early lets the threads start while the caller reads its input.
 void start_workers(std::size_t count);
 
-// Runs `task` on the calling thread and on up to `helpers` idle workers (started as needed),
-// and returns once all of them have returned from it. Workers busy with another task (a
-// parallel loop inside a parallel loop) are not waited for: with none idle, the caller runs
-// the task alone.
+// Runs `task` on the calling thread and on `helpers` idle workers, and returns once all of
+// them have returned from it. Workers busy with another task (a parallel loop inside a
+// parallel loop) are not waited for: more are started instead. Fewer helpers only when the
+// system refuses threads or kMaxWorkers are busy.
 void run_with_workers(std::size_t helpers, const WorkerTask& task);
 
 }  // namespace stillpoint

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -85,8 +86,7 @@ TEST(ParallelFor, AnExceptionReachesTheCallerAndThePoolStillWorks) {
 }
 
 TEST(ParallelFor, LoopsInsideLoopsComplete) {
-  // As in `stillpoint batch`: takes side by side, each with its own parallel detection. The
-  // inner loops find the workers busy and run on fewer threads, never waiting for them.
+  // As in `stillpoint batch`: takes side by side, each with its own parallel detection.
   std::vector<std::vector<int>> inner(12, std::vector<int>(40, 0));
   parallel_for(inner.size(), 4, [&](std::size_t i) {
     parallel_for(inner[i].size(), 4, [&](std::size_t k) { inner[i][k] += static_cast<int>(k); });
@@ -96,6 +96,24 @@ TEST(ParallelFor, LoopsInsideLoopsComplete) {
       EXPECT_EQ(row[k], static_cast<int>(k));
     }
   }
+}
+
+TEST(ParallelFor, ALoopInsideALoopGetsItsThreadsToo) {
+  // Each inner loop's two indices wait for each other: they finish only if they run on two
+  // threads at once, while the outer loop holds workers of its own.
+  std::atomic<int> met{0};
+  parallel_for(3, 3, [&](std::size_t) {
+    std::atomic<int> arrived{0};
+    parallel_for(2, 2, [&](std::size_t) {
+      ++arrived;
+      const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+      while (arrived.load() < 2 && std::chrono::steady_clock::now() < give_up) {
+        std::this_thread::yield();
+      }
+      met += arrived.load() == 2;
+    });
+  });
+  EXPECT_EQ(met.load(), 6);
 }
 
 TEST(ParallelFor, CallersOnSeveralThreadsShareThePool) {
