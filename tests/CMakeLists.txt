@@ -10,6 +10,7 @@ add_executable(stillpoint_tests
   kernel/screw_test.cpp
   kernel/exact_predicates_test.cpp
   kernel/parallel_for_test.cpp
+  kernel/worker_pool_test.cpp
   detect/elementary_constraint_test.cpp
   merge/determinism_test.cpp
   merge/temporal_graph_test.cpp

@@ -1,0 +1,40 @@
+#include "kernel/worker_pool.hpp"
+
+#include <gtest/gtest.h>
+
+#include <mutex>
+#include <set>
+#include <thread>
+#include <vector>
+
+namespace stillpoint {
+namespace {
+
+TEST(WorkerPool, NoHelpersRunsTheTaskOnTheCaller) {
+  struct Context {
+    std::thread::id id;
+  } context;
+  run_with_workers(
+      0, {[](void* c) { static_cast<Context*>(c)->id = std::this_thread::get_id(); }, &context});
+  EXPECT_EQ(context.id, std::this_thread::get_id());
+}
+
+TEST(WorkerPool, AllIdleWorkersAskedForAreEngagedOnce) {
+  // No task is running, so every worker is idle: the caller and three of them.
+  start_workers(3);
+  struct Context {
+    std::mutex mutex;
+    std::vector<std::thread::id> ids;
+  } context;
+  run_with_workers(3, {[](void* c) {
+                         auto* ctx = static_cast<Context*>(c);
+                         const std::lock_guard<std::mutex> lock(ctx->mutex);
+                         ctx->ids.push_back(std::this_thread::get_id());
+                       },
+                       &context});
+  EXPECT_EQ(context.ids.size(), 4u);
+  EXPECT_EQ(std::set<std::thread::id>(context.ids.begin(), context.ids.end()).size(), 4u);
+}
+
+}  // namespace
+}  // namespace stillpoint
