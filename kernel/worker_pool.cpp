@@ -4,9 +4,9 @@
 #include <array>
 #include <atomic>
 #include <condition_variable>
+#include <exception>
 #include <memory>
 #include <mutex>
-#include <system_error>
 #include <thread>
 
 namespace stillpoint {
@@ -56,21 +56,22 @@ struct Worker {
 
 class Pool {
  public:
-  void start(std::size_t count) {
+  // Never throws: run() calls it with workers already engaged in a job on its stack.
+  void start(std::size_t count) noexcept {
     count = std::min(count, kMaxWorkers);
     if (count_.load(std::memory_order_acquire) >= count) {
       return;
     }
-    const std::lock_guard<std::mutex> lock(start_mutex_);
-    for (std::size_t i = count_.load(std::memory_order_relaxed); i < count; ++i) {
-      auto w = std::make_unique<Worker>();
-      try {
+    try {
+      const std::lock_guard<std::mutex> lock(start_mutex_);
+      for (std::size_t i = count_.load(std::memory_order_relaxed); i < count; ++i) {
+        auto w = std::make_unique<Worker>();
         w->thread = std::thread([raw = w.get()] { raw->loop(); });
-      } catch (const std::system_error&) {
-        return;  // no more threads to be had: the ones running share the work
+        workers_[i] = std::move(w);
+        count_.store(i + 1, std::memory_order_release);
       }
-      workers_[i] = std::move(w);
-      count_.store(i + 1, std::memory_order_release);
+    } catch (const std::exception&) {
+      // No more threads or memory to be had: the workers running share the work.
     }
   }
 
