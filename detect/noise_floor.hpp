@@ -15,4 +15,9 @@ namespace stillpoint {
 // Zero for fewer than three frames.
 double jitter_floor(const std::vector<RigidTransform>& poses, const Zone& zone);
 
+// The per-step tolerance adapted to the pair's jitter, max(step, jitter_floor(poses, zone))
+// exactly (file units), without the percentile once a quarter of the frames are quiet enough
+// to show that it is `step` (most pairs at the default tolerances).
+double noise_adapted_step(const std::vector<RigidTransform>& poses, const Zone& zone, double step);
+
 }  // namespace stillpoint

@@ -46,9 +46,8 @@ Detection detect_constraints(const Take& take, const DetectionSettings& settings
     const Zone zone = zone_of(take, pair.object, settings);
     // The per-step tolerance is never below the pair's own jitter (noise_floor.hpp), so
     // white noise at a high frame rate does not break a constraint into pieces.
-    const double step = settings.adapt_to_noise
-                            ? std::max(d.tolerances.step, jitter_floor(poses, zone))
-                            : d.tolerances.step;
+    const double step = settings.adapt_to_noise ? noise_adapted_step(poses, zone, d.tolerances.step)
+                                                : d.tolerances.step;
     const std::vector<ElementaryConstraint> elementary = elementary_constraints(poses, zone, step);
     elementary_count[k] = elementary.size();
     per_pair[k] = reduce_pair(poses, zone, elementary, d.tolerances);

@@ -12,6 +12,7 @@ add_executable(stillpoint_tests
   kernel/parallel_for_test.cpp
   kernel/worker_pool_test.cpp
   detect/elementary_constraint_test.cpp
+  detect/noise_floor_test.cpp
   merge/determinism_test.cpp
   merge/temporal_graph_test.cpp
   merge/interval_fit_test.cpp
