@@ -1,9 +1,9 @@
 #pragma once
 // parallel_for(count, threads, body): body(i) for every i in [0, count), on up to `threads`
 // threads (0: one per hardware thread), the calling thread and the process's workers
-// (kernel/worker_pool.hpp). Indices are handed out
-// one at a time in increasing order, so uneven work (one long pair among short ones) still
-// balances. Results written by index are independent of the thread count.
+// (kernel/worker_pool.hpp). Indices are handed out one at a time in increasing order, so
+// uneven work (one long pair among short ones) still balances. Results written by index are
+// independent of the thread count.
 //
 // The first exception thrown by a body is rethrown on the calling thread once every thread
 // has stopped; indices not yet started are skipped.
