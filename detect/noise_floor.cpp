@@ -33,15 +33,9 @@ double quarter_rank(std::vector<double>& second) {
 }  // namespace
 
 double jitter_floor(const std::vector<RigidTransform>& poses, const Zone& zone) {
-  if (poses.size() < 3) {
-    return 0.0;
-  }
-  std::vector<double> second;  // squared, while collecting
-  second.reserve(poses.size() - 2);
-  for (std::size_t j = 1; j + 1 < poses.size(); ++j) {
-    second.push_back(second_difference(poses, zone, j));
-  }
-  return kJitterFactor * std::sqrt(quarter_rank(second));
+  // With a zero step only exactly still frames count as quiet, and a quarter of them gives
+  // a floor of zero: the percentile itself.
+  return noise_adapted_step(poses, zone, 0.0);
 }
 
 double noise_adapted_step(const std::vector<RigidTransform>& poses, const Zone& zone, double step) {
