@@ -2,9 +2,9 @@
 """Whole-process timings of the stillpoint program (docs/benchmarks.md).
 
 Makes the benchmark takes from the bundled CMU take (a 500-frame walk: frames 250-749; a
-2752-frame take: its motion repeated), then runs each command RUNS times (the long ones a third as often) and prints
-the minimum and the median wall time, with the Python/numpy baseline and Python's own start
-when numpy is installed.
+2752-frame take: its motion repeated), then runs each command RUNS times (the long ones a
+third as often) and prints the minimum and the median wall time, with the Python/numpy
+baseline and Python's own start when numpy is installed.
 Usage: bench/whole_process.py [BUILD_DIR] [RUNS]   (defaults: build, 30)
 Standard library only; run it on an otherwise idle machine.
 """
