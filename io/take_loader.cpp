@@ -103,6 +103,9 @@ Take load_take(const std::vector<std::string>& paths, const LoadOptions& options
       take.objects.push_back(std::move(o));
     }
   }
+  // Each file marked its own; a small hierarchy alone in its file is a prop only beside the
+  // larger hierarchies of the others.
+  mark_props(take.objects);
 
   if (options.unit) {
     take.unit = *options.unit;

@@ -20,11 +20,13 @@ struct LoadOptions {
 
 // Reads every file (BVH: *.bvh; glTF: *.glb, *.gltf) and joins them into one take; a take
 // with a glTF file is in metres unless options.unit says otherwise. All files must have the same
-// frame count and frame time (relative difference at most 1e-6); otherwise InputError names
-// the file that differs. Objects keep file order. A name used in more than one file is
-// prefixed, in every file that uses it, with the file's stem and a colon ("leftHand:WRIST");
-// a name repeated inside one file gets "#2", "#3"... Throws InputError for unreadable or
-// malformed files.
+// frame count and frame rate (frame times that snap to the same whole rate, or differ by at
+// most a relative 1e-6); otherwise InputError names the file that differs. Objects keep file
+// order. A name used in more than one file is prefixed, in every file that uses it, with the
+// file's stem and a colon ("leftHand:WRIST"); a name repeated inside one file gets "#2",
+// "#3"... Props are marked over the whole take (mark_props): an articulated object in a file
+// of its own (a laptop's base and screen) is a prop beside the hands or the body of the other
+// files. Throws InputError for unreadable or malformed files.
 Take load_take(const std::vector<std::string>& paths, const LoadOptions& options = {});
 
 }  // namespace stillpoint

@@ -57,10 +57,11 @@ double fps_from_frame_time(double frame_time);
 // its screen: two or three parts in hand-object datasets), in objects; skeletons have more.
 constexpr std::size_t kMaxPropParts = 4;
 
-// Sets `prop` on the objects of one file (parents index into `objects` and come before
-// their children): on every object of a root hierarchy that is a single object, or that has
-// at most kMaxPropParts objects while another hierarchy of the file has more (an articulated
-// prop beside a skeleton). A skeleton, or a small hierarchy on its own, is not a prop.
+// Sets `prop` on `objects`, those of one file or of a whole take (parents index into
+// `objects` and come before their children): on every object of a root hierarchy that is a
+// single object, or that has at most kMaxPropParts objects while another hierarchy has more
+// (an articulated prop beside a skeleton or a hand). A skeleton, or a small hierarchy on its
+// own, is not a prop.
 void mark_props(std::vector<Object>& objects);
 
 // Index of the object called `name`, or nullopt.

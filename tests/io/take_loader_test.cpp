@@ -48,6 +48,42 @@ TEST(TakeLoader, SeveralFilesFormOneTakeAndClashingNamesTakeTheStem) {
   EXPECT_FALSE(take.unit_reason.empty());
 }
 
+TEST(TakeLoader, AnArticulatedObjectInItsOwnFileIsAPropBesideTheHands) {
+  // A laptop: its base and its screen, hinged; alone in its file it is no skeleton's part.
+  const std::string laptop_text =
+      "HIERARCHY\nROOT base\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition "
+      "Zrotation Xrotation Yrotation\n JOINT screen\n {\n  OFFSET 0 0 -10\n  CHANNELS 1 "
+      "Xrotation\n  End Site\n  {\n   OFFSET 0 20 0\n  }\n }\n}\nMOTION\nFrames: 2\n"
+      "Frame Time: 0.0333333\n0 0 0 0 0 0 90\n0 0 0 0 0 0 100\n";
+  // A hand: a wrist and a four-joint finger, more parts than any prop.
+  std::string hand_text =
+      "HIERARCHY\nROOT WRIST\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition "
+      "Yposition Zposition\n";
+  for (int k = 1; k <= 4; ++k) {
+    hand_text +=
+        " JOINT finger" + std::to_string(k) + "\n {\n OFFSET 0 2 0\n CHANNELS 1 " + "Xrotation\n";
+  }
+  hand_text += " End Site\n {\n OFFSET 0 1 0\n }\n";
+  for (int k = 0; k <= 4; ++k) {
+    hand_text += " }\n";
+  }
+  hand_text += "MOTION\nFrames: 2\nFrame Time: 0.0333333\n0 0 0 0 0 0 0\n0 0 0 5 5 5 5\n";
+  const TempFile hand(hand_text, "hand.bvh");
+  const TempFile laptop(laptop_text, "laptop.bvh");
+  const Take alone = load_take({laptop.path()}, {Unit::cm});
+  ASSERT_EQ(alone.objects.size(), 2u);
+  EXPECT_FALSE(alone.objects[0].prop);  // a two-part hierarchy on its own: not a prop
+  const Take take = load_take({hand.path(), laptop.path()}, {Unit::cm});
+  ASSERT_EQ(take.objects.size(), 7u);
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_FALSE(take.objects[k].prop) << take.objects[k].name;
+  }
+  EXPECT_EQ(take.objects[5].name, "base");
+  EXPECT_TRUE(take.objects[5].prop);
+  EXPECT_TRUE(take.objects[6].prop);
+  EXPECT_EQ(take.objects[6].parent, 5u);
+}
+
 TEST(TakeLoader, FilesThatDoNotShareAClockAreRejected) {
   const TempFile a(small_bvh(), "a.bvh");
   std::string fewer = small_bvh();
