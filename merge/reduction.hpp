@@ -28,7 +28,7 @@ struct PairTolerances {
 // Final constraints of one pair from its relative poses, zone and elementary constraints.
 // For each connected component of the temporal graph:
 // - rigid: within each run of rigid steps;
-// - line and point: over the whole component, when it has lines;
+// - line and point: over the whole component, unless a rigid constraint spans all of it;
 // the maximal intervals on which the fitted geometry holds (every witness within the drift
 // tolerance of its mean on every frame) are found by a sweep, their ends trimmed of frames
 // that deviate more than the constraint's own noise (3 times its median deviation, at least
