@@ -15,6 +15,7 @@ add_executable(stillpoint_tests
   detect/noise_floor_test.cpp
   merge/determinism_test.cpp
   merge/temporal_graph_test.cpp
+  merge/interval_cache_test.cpp
   merge/interval_fit_test.cpp
   detect/object_pair_test.cpp
   io/bvh_parser_test.cpp
