@@ -2,6 +2,8 @@
 add_library(stillpoint_io STATIC
   bvh_kinematics.cpp
   bvh_parser.cpp
+  c3d_objects.cpp
+  c3d_parser.cpp
   constraint_csv_writer.cpp
   contact_comparison.cpp
   contact_labels.cpp

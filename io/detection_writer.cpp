@@ -104,7 +104,7 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
   out << line;
   std::snprintf(line, sizeof line, "unit      %s, %g m per unit (%s)\n",
                 std::string(unit_name(take.unit)).c_str(), take.metres_per_unit,
-                take.unit_guessed ? "guessed, see --unit" : "given");
+                take.unit_guessed ? "guessed, see --unit" : take.unit_reason.c_str());
   out << line;
   std::snprintf(line, sizeof line,
                 "settings  speed tolerance %g m/s, drift tolerance %g m, min duration %g s,\n"

@@ -4,10 +4,13 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "io/bvh_file.hpp"
 #include "io/bvh_kinematics.hpp"
+#include "io/c3d_file.hpp"
+#include "io/c3d_objects.hpp"
 #include "io/gltf_reader.hpp"
 #include "io/input_error.hpp"
 #include "kernel/ascii.hpp"
@@ -42,6 +45,8 @@ Take load_take(const std::vector<std::string>& paths, const LoadOptions& options
   std::vector<std::vector<Object>> per_file;
   Take take;
   bool any_gltf = false;
+  std::optional<Unit> c3d_unit;                 // the unit of the take's C3D files
+  std::vector<char> from_c3d(paths.size(), 0);  // by file
   for (std::size_t f = 0; f < paths.size(); ++f) {
     const std::string& path = paths[f];
     const std::string ext = lower_extension(path);
@@ -58,9 +63,28 @@ Take load_take(const std::vector<std::string>& paths, const LoadOptions& options
       frame_time = gltf.frame_time;
       per_file.push_back(std::move(gltf.objects));
       any_gltf = true;
+    } else if (ext == ".c3d") {
+      const C3dFile c3d = read_c3d(path);
+      const std::optional<Unit> unit = options.unit ? options.unit : parse_unit(c3d.units);
+      if (!unit) {
+        throw InputError(path, 0,
+                         "POINT:UNITS is '" + c3d.units + "', expected one of " + unit_choices() +
+                             " (or give --unit)");
+      }
+      if (c3d_unit && *c3d_unit != *unit) {
+        throw InputError(path, 0,
+                         "is in " + std::string(unit_name(*unit)) +
+                             ", expected the unit of the take's other C3D files, " +
+                             std::string(unit_name(*c3d_unit)));
+      }
+      c3d_unit = unit;
+      frames = c3d.frames;
+      frame_time = 1.0 / c3d.rate;
+      per_file.push_back(c3d_objects(c3d, f, metres_per_unit(*unit)));
+      from_c3d[f] = 1;
     } else {
       throw InputError(path, 0,
-                       "unsupported file type '" + ext + "', expected .bvh, .glb or .gltf");
+                       "unsupported file type '" + ext + "', expected .bvh, .c3d, .glb or .gltf");
     }
     if (f == 0) {
       take.frames = frames;
@@ -104,13 +128,32 @@ Take load_take(const std::vector<std::string>& paths, const LoadOptions& options
     }
   }
   // Each file marked its own; a small hierarchy alone in its file is a prop only beside the
-  // larger hierarchies of the others.
+  // larger hierarchies of the others. A C3D file's markers are no hierarchy: its props are
+  // its rigid clusters (c3d_objects), kept.
+  std::vector<char> c3d_prop;
+  for (const Object& o : take.objects) {
+    c3d_prop.push_back(o.prop);
+  }
   mark_props(take.objects);
+  for (std::size_t k = 0; k < take.objects.size(); ++k) {
+    if (from_c3d[take.objects[k].file]) {
+      take.objects[k].prop = c3d_prop[k] != 0;
+    }
+  }
 
   if (options.unit) {
     take.unit = *options.unit;
     take.unit_guessed = false;
     take.unit_reason = "given with --unit";
+  } else if (c3d_unit) {
+    if (any_gltf && *c3d_unit != Unit::m) {
+      throw InputError(paths[0], 0,
+                       "mixes glTF files (metres) with C3D files in " +
+                           std::string(unit_name(*c3d_unit)) + ", expected one unit (give --unit)");
+    }
+    take.unit = *c3d_unit;
+    take.unit_guessed = false;
+    take.unit_reason = "POINT:UNITS of the C3D file";
   } else if (any_gltf) {
     take.unit = Unit::m;
     take.unit_guessed = false;

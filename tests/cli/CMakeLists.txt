@@ -79,7 +79,10 @@ cli_test(batch_missing 1 ARGS batch /nonexistent/folder ERR "/nonexistent/folder
 cli_test(bad_glb 1 ARGS info @INPUT@ NAME take.glb INPUT "glTF not really\n"
          ERR "take.glb: cannot read as glTF")
 cli_test(unsupported_type 1 ARGS info @INPUT@ NAME take.fbx INPUT "x\n"
-         ERR "take.fbx: unsupported file type '.fbx', expected .bvh, .glb or .gltf")
+         ERR "take.fbx: unsupported file type '.fbx', expected .bvh, .c3d, .glb or .gltf")
+# A C3D file that is not one: one line naming the file and the byte, exit 1.
+cli_test(bad_c3d 1 ARGS detect @INPUT@ NAME take.c3d INPUT "not a C3D file\n"
+         ERR "^stillpoint: error: [^\n]*take.c3d: at byte 0: expected a 512-byte header[^\n]*\n?$")
 # glTF goes through the stillpoint-gltf helper: a broken file is still one line, exit 1.
 cli_test(bad_gltf 1 ARGS info @INPUT@ INPUT "not a glTF file\n" NAME input.glb
          ERR "^stillpoint: error: [^\n]*input.glb: cannot read as glTF[^\n]*\n?$")

@@ -1,0 +1,47 @@
+#pragma once
+// The 3D points of one C3D file (c3d.org, "The C3D File Format User Guide"), as written:
+// labels, rate, unit and positions, in double precision.
+//
+// Hand-written: no Debian package reads C3D (ezc3d and btk are not packaged), and only the
+// header, the parameter section and the point data are needed (analog data is skipped).
+// Intel, DEC and MIPS processor formats, integer and floating-point data.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace stillpoint {
+
+struct C3dFile {
+  std::string path;
+  // POINT:LABELS, then LABELS2, LABELS3... trimmed, one per point; a point without a label is
+  // "point<N>" (1-based).
+  std::vector<std::string> labels;
+  // Labels the file lists under POINT:ANGLES, FORCES, MOMENTS, POWERS, SCALARS or
+  // MODELED_MARKERS: model outputs stored as points (joint angles in degrees, virtual joint
+  // centres...), not markers.
+  std::vector<std::string> derived;
+  std::size_t first_frame = 1;  // the file's number of its first frame
+  std::size_t frames = 0;
+  double rate = 0.0;  // frames per second, > 0
+  std::string units;  // POINT:UNITS as written, trimmed ("mm" when absent)
+  // frames x points x 3, row-major, file units; NaN where the file marks a point invalid
+  // (negative residual) on that frame.
+  std::vector<double> positions;
+
+  std::size_t points() const { return labels.size(); }
+  const double* at(std::size_t frame, std::size_t point) const {
+    return positions.data() + 3 * (frame * labels.size() + point);
+  }
+};
+
+// Parses the bytes of a C3D file. `path` is used in error messages only. Throws InputError
+// naming the path, the byte offset and what was expected; never reads outside `bytes` and
+// never allocates more than the file's own size can hold.
+C3dFile parse_c3d(std::string_view bytes, const std::string& path);
+
+// Reads and parses a C3D file. Throws InputError when it cannot be read or is malformed.
+C3dFile read_c3d(const std::string& path);
+
+}  // namespace stillpoint

@@ -1,0 +1,349 @@
+#include "io/c3d_objects.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <string>
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
+namespace stillpoint {
+namespace {
+
+bool seen(const double* p) {
+  return !std::isnan(p[0]);
+}
+
+// One marker's positions on every frame, gaps filled (c3d_objects.hpp); empty when it is never
+// seen.
+std::vector<Eigen::Vector3d> filled_track(const C3dFile& file, std::size_t point) {
+  std::vector<std::size_t> frames;
+  for (std::size_t f = 0; f < file.frames; ++f) {
+    if (seen(file.at(f, point))) {
+      frames.push_back(f);
+    }
+  }
+  std::vector<Eigen::Vector3d> out;
+  if (frames.empty()) {
+    return out;
+  }
+  const auto pos = [&](std::size_t f) { return Eigen::Vector3d(file.at(f, point)); };
+  out.resize(file.frames);
+  std::size_t k = 0;  // frames[k] is the next seen frame at or after f
+  for (std::size_t f = 0; f < file.frames; ++f) {
+    while (k < frames.size() && frames[k] < f) {
+      ++k;
+    }
+    if (k < frames.size() && frames[k] == f) {
+      out[f] = pos(f);
+    } else if (k == 0) {
+      out[f] = pos(frames.front());
+    } else if (k == frames.size()) {
+      out[f] = pos(frames.back());
+    } else {
+      const std::size_t a = frames[k - 1], b = frames[k];
+      const double w = static_cast<double>(f - a) / static_cast<double>(b - a);
+      out[f] = (1.0 - w) * pos(a) + w * pos(b);
+    }
+  }
+  return out;
+}
+
+// The 99th percentile of |d - median d| over the frames where both markers are seen; nullopt
+// when they are never seen together.
+std::optional<double> distance_spread(const C3dFile& file, std::size_t i, std::size_t j) {
+  std::vector<double> d;
+  for (std::size_t f = 0; f < file.frames; ++f) {
+    const double* a = file.at(f, i);
+    const double* b = file.at(f, j);
+    if (seen(a) && seen(b)) {
+      d.push_back((Eigen::Vector3d(a) - Eigen::Vector3d(b)).norm());
+    }
+  }
+  if (d.empty()) {
+    return std::nullopt;
+  }
+  std::vector<double> sorted = d;
+  const auto mid = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
+  std::nth_element(sorted.begin(), mid, sorted.end());
+  const double median = *mid;
+  for (double& x : d) {
+    x = std::abs(x - median);
+  }
+  const auto at = d.begin() + static_cast<std::ptrdiff_t>((d.size() - 1) * 99 / 100);
+  std::nth_element(d.begin(), at, d.end());
+  return *at;
+}
+
+// The rigid motion (R, t) minimising sum |R l_k + t - x_k|^2 (Kabsch), over at least three
+// pairs whose local points are not on one line.
+RigidTransform kabsch(const std::vector<Eigen::Vector3d>& local,
+                      const std::vector<Eigen::Vector3d>& world) {
+  Eigen::Vector3d cl = Eigen::Vector3d::Zero(), cw = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < local.size(); ++k) {
+    cl += local[k];
+    cw += world[k];
+  }
+  cl /= static_cast<double>(local.size());
+  cw /= static_cast<double>(local.size());
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+  for (std::size_t k = 0; k < local.size(); ++k) {
+    h += (local[k] - cl) * (world[k] - cw).transpose();
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
+  RigidTransform m;
+  m.rotation = svd.matrixV() * d * svd.matrixU().transpose();
+  m.translation = cw - m.rotation * cl;
+  return m;
+}
+
+// Whether points span a plane: the second singular value of their spread about the centroid
+// is more than a thousandth of the first.
+bool spans_a_plane(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points) {
+    c += p;
+  }
+  c /= static_cast<double>(points.size());
+  Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& p : points) {
+    s += (p - c) * (p - c).transpose();
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(s);
+  const Eigen::Vector3d sv = svd.singularValues();
+  return sv[0] > 0.0 && sv[1] > 1e-6 * sv[0];  // variances: a thousandth of the extent, squared
+}
+
+// The object of a rigid cluster of markers `members`, or nullopt when no frame sees them all.
+std::optional<Object> cluster_object(const C3dFile& file, const std::vector<std::size_t>& members) {
+  std::optional<std::size_t> reference;
+  for (std::size_t f = 0; f < file.frames && !reference; ++f) {
+    if (std::all_of(members.begin(), members.end(),
+                    [&](std::size_t m) { return seen(file.at(f, m)); })) {
+      reference = f;
+    }
+  }
+  if (!reference) {
+    return std::nullopt;
+  }
+  std::vector<Eigen::Vector3d> local;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const std::size_t m : members) {
+    local.emplace_back(file.at(*reference, m));
+    centroid += local.back();
+  }
+  centroid /= static_cast<double>(members.size());
+  for (Eigen::Vector3d& l : local) {
+    l -= centroid;
+  }
+  if (!spans_a_plane(local)) {
+    return std::nullopt;
+  }
+  Object o;
+  o.world.resize(file.frames);
+  std::vector<char> posed(file.frames, 0);
+  std::vector<Eigen::Vector3d> l, w;
+  for (std::size_t f = 0; f < file.frames; ++f) {
+    l.clear();
+    w.clear();
+    for (std::size_t k = 0; k < members.size(); ++k) {
+      const double* x = file.at(f, members[k]);
+      if (seen(x)) {
+        l.push_back(local[k]);
+        w.emplace_back(x);
+      }
+    }
+    if (l.size() >= 3 && spans_a_plane(l)) {
+      o.world[f] = kabsch(l, w);
+      posed[f] = 1;
+    }
+  }
+  // Unposed frames: interpolated between the posed frames around them, held at the ends.
+  std::optional<std::size_t> before;
+  for (std::size_t f = 0; f < file.frames; ++f) {
+    if (posed[f]) {
+      before = f;
+      continue;
+    }
+    std::size_t after = f;
+    while (after < file.frames && !posed[after]) {
+      ++after;
+    }
+    for (std::size_t g = f; g < after; ++g) {
+      if (!before) {
+        o.world[g] = o.world[after];
+      } else if (after == file.frames) {
+        o.world[g] = o.world[*before];
+      } else {
+        const double t = static_cast<double>(g - *before) / static_cast<double>(after - *before);
+        const Eigen::Quaterniond qa(o.world[*before].rotation), qb(o.world[after].rotation);
+        o.world[g].rotation = qa.slerp(t, qb).normalized().toRotationMatrix();
+        o.world[g].translation =
+            (1.0 - t) * o.world[*before].translation + t * o.world[after].translation;
+      }
+    }
+    f = after - 1;
+  }
+  o.zone = {Eigen::Vector3d::Zero()};
+  o.zone.insert(o.zone.end(), local.begin(), local.end());
+  o.prop = true;
+  return o;
+}
+
+// Whether points o, a, l, p are the origin and axis ends of a coordinate system on every frame
+// where all four are seen (at least one): three mutually orthogonal axes (cosines within
+// 0.01) of one length (within 1 %). Models scale the axes by a segment length that may vary.
+bool coordinate_system(const C3dFile& file, std::size_t o, std::size_t a, std::size_t l,
+                       std::size_t p) {
+  bool any = false;
+  for (std::size_t f = 0; f < file.frames; ++f) {
+    const double *po = file.at(f, o), *pa = file.at(f, a), *pl = file.at(f, l), *pp = file.at(f, p);
+    if (!seen(po) || !seen(pa) || !seen(pl) || !seen(pp)) {
+      continue;
+    }
+    const Eigen::Vector3d origin(po);
+    const Eigen::Vector3d u[3] = {Eigen::Vector3d(pa) - origin, Eigen::Vector3d(pl) - origin,
+                                  Eigen::Vector3d(pp) - origin};
+    const double len = u[2].norm();
+    for (int i = 0; i < 3; ++i) {
+      if (!(len > 0.0) || !(std::abs(u[i].norm() - len) <= 0.01 * len) ||
+          !(std::abs(u[i].dot(u[(i + 1) % 3])) <= 0.01 * len * len)) {
+        return false;
+      }
+    }
+    any = true;
+  }
+  return any;
+}
+
+// The segment of a modelled coordinate system: points `o`, `a`, `l`, `p` (origin, anterior,
+// lateral and proximal axis ends, as Vicon's Plug-in Gait and pyCGM2 write them). Its
+// rotation has columns a - o, the part of l - o orthogonal to it, and their cross product;
+// its zone runs from the origin to the proximal point (the segment's length).
+Object axes_object(const C3dFile& file, std::size_t o, std::size_t a, std::size_t l,
+                   std::size_t p) {
+  const std::vector<Eigen::Vector3d> to = filled_track(file, o), ta = filled_track(file, a),
+                                     tl = filled_track(file, l), tp = filled_track(file, p);
+  Object obj;
+  obj.world.resize(file.frames);
+  std::vector<double> lengths;
+  for (std::size_t f = 0; f < file.frames; ++f) {
+    const Eigen::Vector3d e1 = (ta[f] - to[f]).normalized();
+    const Eigen::Vector3d lateral = tl[f] - to[f];
+    const Eigen::Vector3d e2 = (lateral - e1 * e1.dot(lateral)).normalized();
+    RigidTransform& m = obj.world[f];
+    m.rotation.col(0) = e1;
+    m.rotation.col(1) = e2;
+    m.rotation.col(2) = e1.cross(e2);
+    m.translation = to[f];
+    lengths.push_back((m.rotation.transpose() * (tp[f] - to[f])).z());
+  }
+  // The proximal end on the third axis, at the median length.
+  const auto mid = lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2);
+  std::nth_element(lengths.begin(), mid, lengths.end());
+  obj.zone = {Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 0.0, *mid)};
+  return obj;
+}
+
+}  // namespace
+
+std::vector<Object> c3d_objects(const C3dFile& file, std::size_t file_index,
+                                double metres_per_unit) {
+  const double spread_limit = kRigidClusterSpread / metres_per_unit;
+  const auto is_derived = [&](const std::string& label) {
+    return std::find(file.derived.begin(), file.derived.end(), label) != file.derived.end();
+  };
+  std::map<std::string, std::size_t> by_label;
+  for (std::size_t p = file.points(); p-- > 0;) {
+    by_label[file.labels[p]] = p;  // the first of repeated labels
+  }
+  // Modelled segments: labels STEM + O, A, L, P, all seen sometime, at fixed distances.
+  std::vector<char> used(file.points(), 0);
+  std::vector<std::pair<std::string, Object>> segments;  // by the point index of their origin
+  std::map<std::size_t, std::size_t> segment_at;
+  for (std::size_t p = 0; p < file.points(); ++p) {
+    const std::string& label = file.labels[p];
+    if (label.size() < 2 || label.back() != 'O' || is_derived(label)) {
+      continue;
+    }
+    const std::string stem = label.substr(0, label.size() - 1);
+    std::size_t axis[3];
+    bool found = true;
+    for (int k = 0; k < 3; ++k) {
+      const auto it = by_label.find(stem + "ALP"[k]);
+      found = found && it != by_label.end() && !is_derived(it->first) && !used[it->second];
+      axis[k] = found ? it->second : 0;
+    }
+    if (!found || !coordinate_system(file, p, axis[0], axis[1], axis[2])) {
+      continue;
+    }
+    used[p] = used[axis[0]] = used[axis[1]] = used[axis[2]] = 1;
+    segment_at[p] = segments.size();
+    segments.emplace_back(stem, axes_object(file, p, axis[0], axis[1], axis[2]));
+  }
+  // Markers by group, in file order; markers without a group are groups of one.
+  std::vector<std::string> group_order;
+  std::map<std::string, std::vector<std::size_t>> groups;
+  for (std::size_t p = 0; p < file.points(); ++p) {
+    const std::string& label = file.labels[p];
+    if (used[p] || is_derived(label)) {
+      if (segment_at.count(p) != 0) {
+        group_order.push_back("\t" + std::to_string(segment_at[p]));  // a segment, in order
+      }
+      continue;
+    }
+    const std::size_t colon = label.find(':');
+    const std::string group = colon == std::string::npos ? label : label.substr(0, colon);
+    auto& members = groups[colon == std::string::npos ? "\n" + label : group];
+    if (members.empty()) {
+      group_order.push_back(colon == std::string::npos ? "\n" + label : group);
+    }
+    members.push_back(p);
+  }
+  std::vector<Object> out;
+  const auto add = [&](Object o, const std::string& name) {
+    o.name = name;
+    o.file = file_index;
+    out.push_back(std::move(o));
+  };
+  for (const std::string& key : group_order) {
+    if (key[0] == '\t') {
+      auto& [stem, segment] = segments[std::stoul(key.substr(1))];
+      add(std::move(segment), stem);
+      continue;
+    }
+    const std::vector<std::size_t>& members = groups[key];
+    bool rigid = key[0] != '\n' && members.size() >= 3;
+    for (std::size_t a = 0; rigid && a < members.size(); ++a) {
+      for (std::size_t b = a + 1; rigid && b < members.size(); ++b) {
+        const std::optional<double> s = distance_spread(file, members[a], members[b]);
+        rigid = s && *s <= spread_limit;
+      }
+    }
+    if (rigid) {
+      if (std::optional<Object> o = cluster_object(file, members)) {
+        add(std::move(*o), key);
+        continue;
+      }
+    }
+    for (const std::size_t m : members) {
+      const std::vector<Eigen::Vector3d> track = filled_track(file, m);
+      if (track.empty()) {
+        continue;
+      }
+      Object o;
+      o.world.resize(file.frames);
+      for (std::size_t f = 0; f < file.frames; ++f) {
+        o.world[f].translation = track[f];
+      }
+      add(std::move(o), file.labels[m]);
+    }
+  }
+  return out;
+}
+
+}  // namespace stillpoint

@@ -1,0 +1,361 @@
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "io/c3d_file.hpp"
+#include "io/input_error.hpp"
+
+namespace stillpoint {
+namespace {
+
+constexpr std::size_t kBlock = 512;
+
+enum class Processor { intel, dec, mips };
+
+// One parameter as stored: its type (-1 char, 1 byte, 2 int16, 4 float), dimensions and
+// the offset and size of its data in the file.
+struct Parameter {
+  int type = 0;
+  std::vector<std::size_t> dims;
+  std::size_t data = 0;
+  std::size_t bytes = 0;
+};
+
+class Reader {
+ public:
+  Reader(std::string_view bytes, const std::string& path) : b_(bytes), path_(path) {}
+
+  C3dFile parse() {
+    C3dFile out;
+    out.path = path_;
+    need(0, kBlock, "a 512-byte header");
+    const std::size_t param_block = u8(0);
+    if (u8(1) != 0x50) {
+      fail(1, "the C3D key 0x50 in the header's second byte, found " + std::to_string(u8(1)));
+    }
+    if (param_block == 0) {
+      fail(0, "a parameter section block number of at least 1");
+    }
+    const std::size_t params = (param_block - 1) * kBlock;
+    need(params, 4, "the parameter section's 4-byte header");
+    const int proc = u8(params + 3);
+    if (proc < 84 || proc > 86) {
+      fail(params + 3,
+           "a processor type of 84 (Intel), 85 (DEC) or 86 (MIPS), found " + std::to_string(proc));
+    }
+    proc_ = proc == 84 ? Processor::intel : proc == 85 ? Processor::dec : Processor::mips;
+    read_parameters(params + 4);
+
+    std::size_t points = u16(2);
+    if (const auto used = integer("POINT", "USED")) {
+      points = *used;
+    }
+    const std::size_t analog_words = u16(4);
+    const std::size_t first = u16(6);
+    const std::size_t last = u16(8);
+    double scale = f32(12);
+    if (const auto s = real("POINT", "SCALE")) {
+      scale = *s;
+    }
+    std::size_t data_start = u16(16);
+    if (const auto d = integer("POINT", "DATA_START")) {
+      data_start = *d;
+    }
+    double rate = f32(20);
+    if (!(rate > 0.0) || !std::isfinite(rate)) {
+      rate = real("POINT", "RATE").value_or(0.0);
+    }
+    if (!(rate > 0.0) || !std::isfinite(rate) || rate > 1e6) {
+      fail(20, "a positive frame rate in the header or POINT:RATE");
+    }
+    if (last < first) {
+      fail(8, "a last frame (" + std::to_string(last) + ") not before the first (" +
+                  std::to_string(first) + ")");
+    }
+    std::size_t frames = last - first + 1;
+    if (const auto f = integer("POINT", "FRAMES"); f && *f > frames) {
+      frames = *f;  // the header's 16-bit frame numbers cap at 65 535
+    }
+    if (data_start == 0) {
+      fail(16, "a data section block number of at least 1");
+    }
+    out.first_frame = first;
+    out.frames = frames;
+    out.rate = rate;
+    out.units = trimmed(text("POINT", "UNITS").value_or("mm"));
+    if (out.units.empty()) {
+      out.units = "mm";
+    }
+    out.labels = labels(points);
+    for (const char* group :
+         {"ANGLES", "FORCES", "MOMENTS", "POWERS", "SCALARS", "MODELED_MARKERS"}) {
+      for (const std::string& l : strings("POINT", group)) {
+        out.derived.push_back(l);
+      }
+    }
+    read_points(out, (data_start - 1) * kBlock, analog_words, scale);
+    return out;
+  }
+
+ private:
+  [[noreturn]] void fail(std::size_t at, const std::string& expected) const {
+    throw InputError(path_, 0, "at byte " + std::to_string(at) + ": expected " + expected);
+  }
+
+  void need(std::size_t at, std::size_t n, const std::string& what) const {
+    if (at > b_.size() || n > b_.size() - at) {
+      fail(at, what + ", found the end of the file (" + std::to_string(b_.size()) + " bytes)");
+    }
+  }
+
+  int u8(std::size_t at) const { return static_cast<unsigned char>(b_[at]); }
+  int i8(std::size_t at) const { return static_cast<signed char>(b_[at]); }
+
+  std::uint16_t u16(std::size_t at) const {
+    const auto lo = static_cast<std::uint16_t>(u8(at)), hi = static_cast<std::uint16_t>(u8(at + 1));
+    return proc_ == Processor::mips ? static_cast<std::uint16_t>(lo << 8 | hi)
+                                    : static_cast<std::uint16_t>(hi << 8 | lo);
+  }
+  std::int16_t i16(std::size_t at) const { return static_cast<std::int16_t>(u16(at)); }
+
+  double f32(std::size_t at) const {
+    std::uint32_t bits = 0;
+    const auto byte = [&](std::size_t k) { return static_cast<std::uint32_t>(u8(at + k)); };
+    if (proc_ == Processor::mips) {
+      bits = byte(0) << 24 | byte(1) << 16 | byte(2) << 8 | byte(3);
+    } else if (proc_ == Processor::dec) {
+      // VAX F-float: the two 16-bit halves swapped, and an exponent bias 2 more than IEEE's.
+      bits = byte(1) << 24 | byte(0) << 16 | byte(3) << 8 | byte(2);
+    } else {
+      bits = byte(3) << 24 | byte(2) << 16 | byte(1) << 8 | byte(0);
+    }
+    float f = 0.0f;
+    std::memcpy(&f, &bits, sizeof f);
+    return proc_ == Processor::dec ? static_cast<double>(f) / 4.0 : static_cast<double>(f);
+  }
+
+  // The groups and parameters from `at` on: an entry is a name length (negative: locked), a
+  // group id (negative for a group), the name, and the signed 16-bit offset of the next entry
+  // from that offset's own position (0 for the last).
+  void read_parameters(std::size_t at) {
+    std::map<int, std::string> group_names;
+    struct Pending {
+      int group;
+      std::string name;
+      Parameter p;
+    };
+    std::vector<Pending> pending;
+    for (std::size_t guard = 0; guard < 100000; ++guard) {
+      need(at, 2, "a parameter entry");
+      const int len = std::abs(i8(at));
+      const int id = i8(at + 1);
+      if (len == 0 || id == 0) {
+        break;
+      }
+      need(at + 2, static_cast<std::size_t>(len) + 2, "a parameter name and offset");
+      std::string name(b_.substr(at + 2, static_cast<std::size_t>(len)));
+      std::transform(name.begin(), name.end(), name.begin(),
+                     [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+      const std::size_t offset_at = at + 2 + static_cast<std::size_t>(len);
+      const int next = i16(offset_at);
+      if (id < 0) {
+        group_names[-id] = name;
+      } else {
+        Parameter p;
+        std::size_t q = offset_at + 2;
+        need(q, 2, "a parameter's type and dimension count");
+        p.type = i8(q);
+        if (p.type != -1 && p.type != 1 && p.type != 2 && p.type != 4) {
+          fail(q, "a parameter type of -1, 1, 2 or 4 for " + name + ", found " +
+                      std::to_string(p.type));
+        }
+        const std::size_t ndims = static_cast<std::size_t>(u8(q + 1));
+        need(q + 2, ndims, "the dimensions of " + name);
+        std::size_t count = 1;
+        for (std::size_t k = 0; k < ndims; ++k) {
+          p.dims.push_back(static_cast<std::size_t>(u8(q + 2 + k)));
+          count *= p.dims.back();
+        }
+        p.data = q + 2 + ndims;
+        p.bytes = count * static_cast<std::size_t>(std::abs(p.type));
+        need(p.data, p.bytes, "the data of " + name);
+        pending.push_back({id, name, p});
+      }
+      if (next <= 0) {
+        break;
+      }
+      at = offset_at + static_cast<std::size_t>(next);
+    }
+    for (Pending& e : pending) {
+      const auto g = group_names.find(e.group);
+      if (g != group_names.end()) {
+        params_[g->second + ":" + e.name] = e.p;
+      }
+    }
+  }
+
+  const Parameter* find(const std::string& group, const std::string& name) const {
+    const auto it = params_.find(group + ":" + name);
+    return it == params_.end() ? nullptr : &it->second;
+  }
+
+  std::optional<std::size_t> integer(const std::string& group, const std::string& name) const {
+    const Parameter* p = find(group, name);
+    if (p == nullptr || p->bytes == 0) {
+      return std::nullopt;
+    }
+    if (p->type == 2) {
+      return static_cast<std::size_t>(u16(p->data));  // counts are written unsigned
+    }
+    if (p->type == 1) {
+      return static_cast<std::size_t>(u8(p->data));
+    }
+    if (p->type == 4) {
+      const double v = f32(p->data);
+      if (v >= 0.0 && v < 4e9) {
+        return static_cast<std::size_t>(v);
+      }
+    }
+    return std::nullopt;
+  }
+
+  std::optional<double> real(const std::string& group, const std::string& name) const {
+    const Parameter* p = find(group, name);
+    if (p == nullptr || p->bytes == 0) {
+      return std::nullopt;
+    }
+    if (p->type == 4) {
+      return f32(p->data);
+    }
+    if (p->type == 2) {
+      return static_cast<double>(i16(p->data));
+    }
+    return std::nullopt;
+  }
+
+  std::optional<std::string> text(const std::string& group, const std::string& name) const {
+    const Parameter* p = find(group, name);
+    if (p == nullptr || p->type != -1) {
+      return std::nullopt;
+    }
+    return std::string(b_.substr(p->data, p->bytes));
+  }
+
+  static std::string trimmed(std::string s) {
+    const auto blank = [](char c) { return c == ' ' || c == '\0' || c == '\t'; };
+    while (!s.empty() && blank(s.back())) {
+      s.pop_back();
+    }
+    std::size_t k = 0;
+    while (k < s.size() && blank(s[k])) {
+      ++k;
+    }
+    return s.substr(k);
+  }
+
+  // A character array of strings: dims[0] characters each, dims[1] of them.
+  std::vector<std::string> strings(const std::string& group, const std::string& name) const {
+    std::vector<std::string> out;
+    const Parameter* p = find(group, name);
+    if (p == nullptr || p->type != -1 || p->dims.empty()) {
+      return out;
+    }
+    const std::size_t width = p->dims[0];
+    const std::size_t count = p->dims.size() > 1 ? p->dims[1] : 1;
+    for (std::size_t k = 0; k < count; ++k) {
+      out.push_back(trimmed(std::string(b_.substr(p->data + k * width, width))));
+    }
+    return out;
+  }
+
+  std::vector<std::string> labels(std::size_t points) const {
+    std::vector<std::string> all = strings("POINT", "LABELS");
+    for (int k = 2; all.size() < points && k < 1000; ++k) {
+      const std::vector<std::string> more = strings("POINT", "LABELS" + std::to_string(k));
+      if (more.empty()) {
+        break;
+      }
+      all.insert(all.end(), more.begin(), more.end());
+    }
+    all.resize(points);
+    for (std::size_t k = 0; k < points; ++k) {
+      if (all[k].empty()) {
+        all[k] = "point" + std::to_string(k + 1);
+      }
+    }
+    return all;
+  }
+
+  // Per frame: for each point x, y, z and a residual word (negative: invalid), then the
+  // frame's analog words. Integer data (scale > 0) is multiplied by the scale; floating-point
+  // data (scale < 0) is in the file's units already.
+  void read_points(C3dFile& out, std::size_t at, std::size_t analog_words, double scale) const {
+    const bool real_data = scale < 0.0;
+    const std::size_t word = real_data ? 4 : 2;
+    const std::size_t points = out.points();
+    const std::size_t per_frame = (4 * points + analog_words) * word;
+    const std::size_t available = at < b_.size() ? b_.size() - at : 0;
+    if (per_frame > 0 && out.frames > available / per_frame) {
+      fail(at, std::to_string(out.frames) + " frames of " + std::to_string(per_frame) +
+                   " bytes of point and analog data, found " + std::to_string(available) +
+                   " bytes");
+    }
+    out.positions.assign(3 * out.frames * points, 0.0);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t f = 0; f < out.frames; ++f) {
+      const std::size_t frame_at = at + f * per_frame;
+      for (std::size_t p = 0; p < points; ++p) {
+        const std::size_t q = frame_at + 4 * p * word;
+        double* xyz = out.positions.data() + 3 * (f * points + p);
+        double residual = 0.0;
+        for (std::size_t k = 0; k < 3; ++k) {
+          xyz[k] = real_data ? f32(q + k * word) : i16(q + k * word) * scale;
+        }
+        residual = real_data ? f32(q + 3 * word) : i16(q + 3 * word);
+        if (residual < 0.0 || !std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) ||
+            !std::isfinite(xyz[2])) {
+          xyz[0] = xyz[1] = xyz[2] = nan;
+        }
+      }
+    }
+  }
+
+  std::string_view b_;
+  const std::string& path_;
+  Processor proc_ = Processor::intel;
+  std::map<std::string, Parameter> params_;
+};
+
+}  // namespace
+
+C3dFile parse_c3d(std::string_view bytes, const std::string& path) {
+  return Reader(bytes, path).parse();
+}
+
+C3dFile read_c3d(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+  }
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size < 0) {
+    throw InputError(path, 0, "cannot read its size");
+  }
+  in.seekg(0, std::ios::beg);
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  in.read(bytes.data(), size);
+  if (in.gcount() != size) {
+    throw InputError(path, 0, "cannot read the whole file");
+  }
+  return parse_c3d(bytes, path);
+}
+
+}  // namespace stillpoint
