@@ -19,6 +19,8 @@ add_executable(stillpoint_tests
   merge/interval_fit_test.cpp
   detect/object_pair_test.cpp
   io/bvh_parser_test.cpp
+  io/c3d_objects_test.cpp
+  io/c3d_parser_test.cpp
   io/bvh_kinematics_test.cpp
   io/take_loader_test.cpp
   io/decimal_test.cpp
@@ -30,6 +32,7 @@ add_executable(stillpoint_tests
   merge/scenario_test.cpp
   merge/real_takes_test.cpp
   merge/props_test.cpp
+  merge/gait_events_test.cpp
 )
 target_include_directories(stillpoint_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stillpoint_tests PRIVATE stillpoint_cli stillpoint_io stillpoint_merge

@@ -161,5 +161,24 @@ TEST(Props, HumotoTableFromGlbIsHeldWheneverItMoves) {
   EXPECT_GE(hand_coverage(take, "side_table"), 0.5);
 }
 
+TEST(Props, ViconBoxFromC3dMarkersIsHeldWheneverItMoves) {
+  const std::string dir = test::shared_mocap_dir();
+  if (dir.empty()) {
+    GTEST_SKIP() << "../shared/data/mocap is absent";
+  }
+  // The box's eight markers ("boite:*") are one rigid prop; the subject's are markers.
+  const Take take = load_take({dir + "/ezc3d_vicon_box_and_right_arm.c3d"});
+  EXPECT_EQ(take.frames, 580u);
+  EXPECT_EQ(take.fps, 100.0);
+  EXPECT_EQ(take.unit, Unit::mm);
+  ASSERT_TRUE(find_object(take, "boite"));
+  EXPECT_TRUE(take.objects[*find_object(take, "boite")].prop);
+  ASSERT_TRUE(find_object(take, "Daphnee:WRIST"));
+  EXPECT_FALSE(take.objects[*find_object(take, "Daphnee:WRIST")].prop);
+  const double coverage = hand_coverage(take, "boite");
+  std::printf("Vicon box: %.2f of its moving frames held\n", coverage);
+  EXPECT_GE(coverage, 0.5);
+}
+
 }  // namespace
 }  // namespace stillpoint

@@ -1,0 +1,117 @@
+#include "io/c3d_objects.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Geometry>
+
+#include "io/c3d_test_file.hpp"
+
+namespace stillpoint {
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+// A box of four markers (mm) turning about z and rising, a hand marker, and a segment's
+// coordinate system (origin, anterior, lateral, proximal ends, axes 100 mm) turning about x.
+C3dFile scene(std::size_t frames) {
+  const std::vector<Eigen::Vector3d> box{{0, 0, 0}, {300, 0, 0}, {300, 200, 0}, {0, 200, 100}};
+  C3dFile f;
+  f.labels = {"box:a", "box:b", "box:c", "box:d", "Sub:WRIST", "FOOO", "FOOA", "FOOL", "FOOP"};
+  f.frames = frames;
+  f.rate = 100.0;
+  f.units = "mm";
+  for (std::size_t i = 0; i < frames; ++i) {
+    const double t = static_cast<double>(i);
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(0.01 * t, Eigen::Vector3d::UnitZ()).matrix();
+    const Eigen::Vector3d move(5.0 * t, 0.0, 2.0 * t);
+    for (std::size_t k = 0; k < box.size(); ++k) {
+      const Eigen::Vector3d x = r * box[k] + move;
+      // Marker d is not seen on frame 3: the pose still comes from the other three.
+      const bool seen = !(k == 3 && i == 3);
+      for (int c = 0; c < 3; ++c) {
+        f.positions.push_back(seen ? x[c] : kNan);
+      }
+    }
+    // The wrist is not seen on frames 1 and 2: filled linearly.
+    const Eigen::Vector3d wrist(1000.0 + 10.0 * t, 0.0, 0.0);
+    for (int c = 0; c < 3; ++c) {
+      f.positions.push_back(i == 1 || i == 2 ? kNan : wrist[c]);
+    }
+    const Eigen::Matrix3d q = Eigen::AngleAxisd(0.02 * t, Eigen::Vector3d::UnitX()).matrix();
+    const Eigen::Vector3d origin(0.0, 500.0, 50.0);
+    const Eigen::Vector3d ends[4] = {origin, origin + q * Eigen::Vector3d(100, 0, 0),
+                                     origin + q * Eigen::Vector3d(0, 100, 0),
+                                     origin + q * Eigen::Vector3d(0, 0, 100)};
+    for (const Eigen::Vector3d& e : ends) {
+      for (int c = 0; c < 3; ++c) {
+        f.positions.push_back(e[c]);
+      }
+    }
+  }
+  return f;
+}
+
+TEST(C3dObjects, RigidClustersSegmentsAndMarkers) {
+  const C3dFile file = scene(6);
+  const std::vector<Object> objects = c3d_objects(file, 0, 0.001);
+  ASSERT_EQ(objects.size(), 3u);
+  const Object& box = objects[0];
+  EXPECT_EQ(box.name, "box");
+  EXPECT_TRUE(box.prop);
+  EXPECT_EQ(box.zone.size(), 5u);  // the centroid and the four markers
+  // The cluster's pose carries its markers' reference positions onto every frame, frame 3
+  // (marker d unseen) included: the motion is recovered exactly, up to rounding.
+  for (std::size_t i = 0; i < file.frames; ++i) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      const Eigen::Vector3d x(file.at(i, k));
+      EXPECT_LT((box.world[i].apply(box.zone[k + 1]) - x).norm(), 1e-9) << i << " " << k;
+    }
+    const Eigen::Matrix3d relative = box.world[0].rotation.transpose() * box.world[i].rotation;
+    EXPECT_NEAR(Eigen::AngleAxisd(relative).angle(), 0.01 * static_cast<double>(i), 1e-12);
+  }
+  const Object& wrist = objects[1];
+  EXPECT_EQ(wrist.name, "Sub:WRIST");
+  EXPECT_FALSE(wrist.prop);
+  EXPECT_TRUE(wrist.world[1].rotation.isIdentity());
+  EXPECT_DOUBLE_EQ(wrist.world[1].translation.x(), 1010.0);
+  EXPECT_DOUBLE_EQ(wrist.world[2].translation.x(), 1020.0);
+  const Object& foot = objects[2];
+  EXPECT_EQ(foot.name, "FOO");
+  EXPECT_FALSE(foot.prop);
+  ASSERT_EQ(foot.zone.size(), 2u);
+  EXPECT_NEAR(foot.zone[1].z(), 100.0, 1e-9);  // the proximal end on the third axis
+  for (std::size_t i = 0; i < file.frames; ++i) {
+    EXPECT_LT((foot.world[i].apply(foot.zone[1]) - Eigen::Vector3d(file.at(i, 8))).norm(), 1e-9);
+  }
+}
+
+TEST(C3dObjects, MarkersOnSkinAreNoCluster) {
+  C3dFile file = scene(6);
+  // Marker b slides 20 mm from the others: the group is no rigid body.
+  for (std::size_t i = 0; i < file.frames; ++i) {
+    file.positions[3 * (i * file.points() + 1) + 1] += 4.0 * static_cast<double>(i);
+  }
+  const std::vector<Object> objects = c3d_objects(file, 0, 0.001);
+  ASSERT_EQ(objects.size(), 6u);
+  EXPECT_EQ(objects[0].name, "box:a");
+  EXPECT_FALSE(objects[0].prop);
+  // The limit is physical: in a file in micrometres the same slide is 20 um, a rigid body.
+  EXPECT_EQ(c3d_objects(file, 0, 1e-6).size(), 3u);
+}
+
+TEST(C3dObjects, ModelOutputsAndUnseenMarkersAreLeftOut) {
+  C3dFile file = scene(4);
+  file.derived = {"Sub:WRIST"};
+  EXPECT_EQ(c3d_objects(file, 0, 0.001).size(), 2u);
+  file.derived.clear();
+  for (std::size_t i = 0; i < file.frames; ++i) {
+    file.positions[3 * (i * file.points() + 4)] = kNan;  // the wrist, never seen
+  }
+  EXPECT_EQ(c3d_objects(file, 0, 0.001).size(), 2u);
+}
+
+}  // namespace
+}  // namespace stillpoint

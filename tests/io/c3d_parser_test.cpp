@@ -1,0 +1,90 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "io/c3d_file.hpp"
+#include "io/c3d_test_file.hpp"
+#include "io/input_error.hpp"
+
+namespace stillpoint {
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+test::C3dSpec two_markers() {
+  test::C3dSpec s;
+  s.labels = {"heel", "toe", "LHipAngles"};
+  s.angles = {"LHipAngles"};
+  s.frames = {{1.5, -2.25, 3.0, 10.0, 20.0, 30.0, 5.0, 6.0, 7.0},
+              {1.5, -2.25, 3.5, kNan, kNan, kNan, 5.0, 6.0, 7.0}};
+  s.rate = 120.0;
+  s.analog_words = 6;
+  return s;
+}
+
+// The same file in every processor format and in both data types reads the same.
+TEST(C3dParser, EveryProcessorFormatAndDataType) {
+  for (const int processor : {84, 85, 86}) {
+    for (const double scale : {-0.1, 0.25}) {
+      test::C3dSpec spec = two_markers();
+      spec.processor = processor;
+      spec.scale = scale;
+      const C3dFile f = parse_c3d(test::c3d_file(spec), "t.c3d");
+      SCOPED_TRACE(processor);
+      SCOPED_TRACE(scale);
+      ASSERT_EQ(f.points(), 3u);
+      EXPECT_EQ(f.labels[0], "heel");
+      EXPECT_EQ(f.labels[2], "LHipAngles");
+      EXPECT_EQ(f.derived, std::vector<std::string>{"LHipAngles"});
+      EXPECT_EQ(f.frames, 2u);
+      EXPECT_EQ(f.first_frame, 1u);
+      EXPECT_EQ(f.rate, 120.0);
+      EXPECT_EQ(f.units, "mm");
+      // Floats and multiples of 0.25 are exact.
+      EXPECT_EQ(f.at(0, 0)[0], 1.5);
+      EXPECT_EQ(f.at(0, 0)[1], -2.25);
+      EXPECT_EQ(f.at(1, 0)[2], 3.5);
+      EXPECT_EQ(f.at(0, 1)[2], 30.0);
+      EXPECT_TRUE(std::isnan(f.at(1, 1)[0]));  // negative residual: not seen
+      EXPECT_EQ(f.at(1, 2)[1], 6.0);
+    }
+  }
+}
+
+TEST(C3dParser, MalformedFilesNameTheByteAndWhatWasExpected) {
+  const std::string good = test::c3d_file(two_markers());
+  const auto message = [](const std::string& bytes) {
+    try {
+      parse_c3d(bytes, "bad.c3d");
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "bad.c3d");
+      return e.message();
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("short"),
+            "at byte 0: expected a 512-byte header, found the end of the file (5 bytes)");
+  std::string no_key = good;
+  no_key[1] = 0x51;
+  EXPECT_NE(message(no_key).find("at byte 1: expected the C3D key 0x50"), std::string::npos);
+  std::string bad_processor = good;
+  bad_processor[512 + 3] = 90;
+  EXPECT_NE(message(bad_processor).find("processor type"), std::string::npos);
+  // Data cut short: the frames cannot fit, and nothing that large is allocated.
+  std::string cut = good.substr(0, good.size() - 10);
+  EXPECT_NE(message(cut).find("bytes of point and analog data"), std::string::npos);
+  std::string many_frames = good;
+  many_frames[8] = static_cast<char>(0xff);  // last frame 65 535
+  many_frames[9] = static_cast<char>(0xff);
+  EXPECT_NE(message(many_frames).find("65535 frames"), std::string::npos);
+  std::string parameter_past_end = good.substr(0, 512 + 40);
+  EXPECT_NE(message(parameter_past_end).find("expected"), std::string::npos);
+}
+
+TEST(C3dParser, MissingFileIsAnInputError) {
+  EXPECT_THROW(read_c3d("/nonexistent/take.c3d"), InputError);
+}
+
+}  // namespace
+}  // namespace stillpoint

@@ -1,0 +1,169 @@
+#pragma once
+// A minimal C3D writer for tests: header, POINT parameters and point data, in Intel, DEC or
+// MIPS format, floating-point or integer. Analog data is `analog_words` zeros per frame.
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace stillpoint::test {
+
+struct C3dSpec {
+  std::vector<std::string> labels;
+  std::vector<std::vector<double>> frames;  // per frame, x y z per point; NaN: not seen
+  double rate = 100.0;
+  std::string units = "mm";
+  int processor = 84;   // 84 Intel, 85 DEC, 86 MIPS
+  double scale = -0.1;  // < 0: floating-point data; > 0: integers times scale
+  unsigned analog_words = 0;
+  std::vector<std::string> angles;  // POINT:ANGLES
+};
+
+class C3dBytes {
+ public:
+  explicit C3dBytes(int processor) : proc_(processor) {}
+  std::string bytes;
+
+  void u8(int v) { bytes.push_back(static_cast<char>(v & 0xff)); }
+  void i16(int v) {
+    const auto u = static_cast<std::uint16_t>(v);
+    if (proc_ == 86) {
+      u8(u >> 8);
+      u8(u);
+    } else {
+      u8(u);
+      u8(u >> 8);
+    }
+  }
+  void f32(double v) {
+    float f = static_cast<float>(proc_ == 85 ? v * 4.0 : v);
+    std::uint32_t b = 0;
+    std::memcpy(&b, &f, sizeof b);
+    if (proc_ == 86) {
+      u8(b >> 24), u8(b >> 16), u8(b >> 8), u8(b);
+    } else if (proc_ == 85) {
+      u8(b >> 16), u8(b >> 24), u8(b), u8(b >> 8);
+    } else {
+      u8(b), u8(b >> 8), u8(b >> 16), u8(b >> 24);
+    }
+  }
+  void pad_to_block() {
+    while (bytes.size() % 512 != 0) {
+      u8(0);
+    }
+  }
+
+ private:
+  int proc_;
+};
+
+// One parameter entry of group `group` (its id): a character array of `strings` of `width`
+// characters, or an int16 / float scalar.
+inline void c3d_parameter(C3dBytes& b, int group, const std::string& name, int type,
+                          const std::vector<int>& dims, const std::string& data) {
+  b.u8(static_cast<int>(name.size()));
+  b.u8(group);
+  b.bytes += name;
+  const int size = 2 + 1 + 1 + static_cast<int>(dims.size()) + static_cast<int>(data.size()) + 1;
+  b.i16(size);
+  b.u8(type);
+  b.u8(static_cast<int>(dims.size()));
+  for (int d : dims) {
+    b.u8(d);
+  }
+  b.bytes += data;
+  b.u8(0);  // no description
+}
+
+inline std::string c3d_file(const C3dSpec& s) {
+  const std::size_t points = s.labels.size();
+  const std::size_t frames = s.frames.size();
+  // Parameter section first, to know where the data starts.
+  C3dBytes p(s.processor);
+  p.u8(1), p.u8(0x50), p.u8(0), p.u8(s.processor);
+  const std::string group = "POINT";
+  p.u8(static_cast<int>(group.size()));
+  p.u8(-1);
+  p.bytes += group;
+  p.i16(3);
+  p.u8(0);
+  const auto scalar16 = [&](const std::string& name, int v) {
+    C3dBytes d(s.processor);
+    d.i16(v);
+    c3d_parameter(p, 1, name, 2, {}, d.bytes);
+  };
+  const auto scalar32 = [&](const std::string& name, double v) {
+    C3dBytes d(s.processor);
+    d.f32(v);
+    c3d_parameter(p, 1, name, 4, {}, d.bytes);
+  };
+  const auto strings = [&](const std::string& name, const std::vector<std::string>& v) {
+    std::size_t width = 1;
+    for (const std::string& x : v) {
+      width = std::max(width, x.size());
+    }
+    std::string d;
+    for (const std::string& x : v) {
+      d += x + std::string(width - x.size(), ' ');
+    }
+    c3d_parameter(p, 1, name, -1, {static_cast<int>(width), static_cast<int>(v.size())}, d);
+  };
+  scalar16("USED", static_cast<int>(points));
+  scalar32("SCALE", s.scale);
+  scalar32("RATE", s.rate);
+  strings("UNITS", {s.units});
+  strings("LABELS", s.labels);
+  if (!s.angles.empty()) {
+    strings("ANGLES", s.angles);
+  }
+  p.u8(0), p.u8(0);  // end of the parameters
+  p.pad_to_block();
+  const std::size_t param_blocks = p.bytes.size() / 512;
+  p.bytes[2] = static_cast<char>(param_blocks);
+  const std::size_t data_start = 2 + param_blocks + 1;  // 1-based block numbers
+
+  C3dBytes h(s.processor);
+  h.u8(2), h.u8(0x50);
+  h.i16(static_cast<int>(points));
+  h.i16(static_cast<int>(s.analog_words));
+  h.i16(1);
+  h.i16(static_cast<int>(frames));
+  h.i16(0);
+  h.f32(s.scale);
+  h.i16(static_cast<int>(data_start));
+  h.i16(0);
+  h.f32(s.rate);
+  h.pad_to_block();
+
+  C3dBytes d(s.processor);
+  for (const std::vector<double>& f : s.frames) {
+    for (std::size_t k = 0; k < points; ++k) {
+      const bool seen = !std::isnan(f[3 * k]);
+      for (int c = 0; c < 3; ++c) {
+        const double v = seen ? f[3 * k + c] : 0.0;
+        if (s.scale < 0) {
+          d.f32(v);
+        } else {
+          d.i16(static_cast<int>(std::lround(v / s.scale)));
+        }
+      }
+      if (s.scale < 0) {
+        d.f32(seen ? 0.0 : -1.0);
+      } else {
+        d.i16(seen ? 0 : -1);
+      }
+    }
+    for (unsigned a = 0; a < s.analog_words; ++a) {
+      s.scale < 0 ? d.f32(0.0) : d.i16(0);
+    }
+  }
+  std::string out = h.bytes;  // block 1; the parameters from block 2
+  out += p.bytes;
+  out += std::string(512, '\0');  // a spare block before the data
+  out += d.bytes;
+  return out;
+}
+
+}  // namespace stillpoint::test

@@ -1,0 +1,96 @@
+// The labelled gait events of a real over-ground walk (../shared/data/mocap, skipped when
+// absent; events from MANIFEST.md): each foot strike starts, and each foot off ends, a
+// constraint of that foot against the world.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "io/take_loader.hpp"
+#include "merge/detect_constraints.hpp"
+#include "test_support.hpp"
+
+namespace stillpoint {
+namespace {
+
+// The foot's objects: its Plug-in Gait and CGM 2.4 segments (foot, toes) and its markers.
+bool of_foot(const std::string& name, char side) {
+  for (const char* part :
+       {"FO", "TO", "FOOT_CGM_2.4", "TOES_CGM_2.4", "HEE", "TOE", "FMH", "VMH", "ANK"}) {
+    if (name == std::string(1, side) + part) {
+      return true;
+    }
+  }
+  return false;
+}
+
+TEST(GaitEvents, FootStrikesAndFootOffsBoundTheFeetsConstraints) {
+  const std::string dir = test::shared_mocap_dir();
+  if (dir.empty()) {
+    GTEST_SKIP() << "../shared/data/mocap is absent";
+  }
+  const Take take = load_take({dir + "/c3dorg_pyCGM2_CGM24_Walking01_events.c3d"});
+  ASSERT_EQ(take.frames, 493u);
+  DetectionSettings settings;
+  settings.references = {"world"};
+  const Detection d = detect_constraints(take, settings);
+  // Seconds since the capture's start; the file's first frame is 63 at 100 Hz.
+  const auto row = [](double t) { return static_cast<long>(std::lround(t * 100.0)) + 1 - 63; };
+  struct Event {
+    char side;
+    bool strike;
+    double t;
+  };
+  const std::vector<Event> events{{'R', true, 1.08},  {'R', true, 2.20},  {'R', true, 3.33},
+                                  {'R', true, 4.38},  {'R', true, 5.42},  {'L', false, 1.19},
+                                  {'L', false, 2.27}, {'L', false, 3.38}, {'L', false, 4.42},
+                                  {'L', true, 1.59},  {'L', true, 2.732}, {'L', true, 3.80},
+                                  {'L', true, 4.84},  {'R', false, 1.70}, {'R', false, 2.78},
+                                  {'R', false, 3.87}, {'R', false, 4.92}};
+  // Each foot's contact: the frames any of its constraints covers, as intervals.
+  std::vector<long> onsets[2], offsets[2];
+  for (const int side : {0, 1}) {
+    std::vector<bool> covered(take.frames, false);
+    for (const Constraint& c : d.constraints) {
+      if (of_foot(take.objects[c.object].name, "LR"[side])) {
+        std::fill(covered.begin() + static_cast<long>(c.start),
+                  covered.begin() + static_cast<long>(c.end) + 1, true);
+      }
+    }
+    for (std::size_t f = 0; f < take.frames; ++f) {
+      if (covered[f] && (f == 0 || !covered[f - 1])) {
+        onsets[side].push_back(static_cast<long>(f));
+      }
+      if (covered[f] && (f + 1 == take.frames || !covered[f + 1])) {
+        offsets[side].push_back(static_cast<long>(f));
+      }
+    }
+    // One stance per step: five for the right foot, five for the left (both cut by the take).
+    EXPECT_EQ(onsets[side].size(), 5u) << "LR"[side];
+  }
+  long worst = 0, total = 0;
+  for (const Event& e : events) {
+    const long frame = row(e.t);
+    long best = 1000000;  // signed: detected minus labelled
+    for (const long at : (e.strike ? onsets : offsets)[e.side == 'L' ? 0 : 1]) {
+      if (std::labs(at - frame) < std::labs(best)) {
+        best = at - frame;
+      }
+    }
+    std::printf("%c foot %s at frame %ld: contact %s %+ld frames\n", e.side,
+                e.strike ? "strike" : "off", frame, e.strike ? "onset" : "end", best);
+    worst = std::max(worst, std::labs(best));
+    total += std::labs(best);
+  }
+  // Within 80 ms each and 30 ms on average, at 100 Hz.
+  EXPECT_LE(worst, 8);
+  EXPECT_LE(static_cast<double>(total) / static_cast<double>(events.size()), 3.0);
+}
+
+}  // namespace
+}  // namespace stillpoint
