@@ -22,8 +22,10 @@
 namespace stillpoint {
 namespace {
 
-bool is_bvh(const std::filesystem::path& p) {
-  return ascii_lower(p.extension().string()) == ".bvh";
+// A take file stillpoint reads (take_loader.hpp).
+bool is_take_file(const std::filesystem::path& p) {
+  const std::string ext = ascii_lower(p.extension().string());
+  return ext == ".bvh" || ext == ".c3d" || ext == ".glb" || ext == ".gltf";
 }
 
 }  // namespace
@@ -36,7 +38,7 @@ std::vector<std::string> batch_takes(const std::vector<std::string>& inputs, std
     if (std::filesystem::is_directory(in, ec)) {
       for (auto it = std::filesystem::recursive_directory_iterator(in, ec);
            !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
-        if (it->is_regular_file(ec) && is_bvh(it->path())) {
+        if (it->is_regular_file(ec) && is_take_file(it->path())) {
           all.push_back(it->path().string());
         }
       }

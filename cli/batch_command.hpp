@@ -22,7 +22,9 @@ struct BatchOptions {
   DetectionSettings settings;
 };
 
-// The takes of `inputs` in a fixed order (sorted paths), then those of shard k of n: the
+// The takes of `inputs` (files as given; in folders, searched recursively, every .bvh, .c3d,
+// .glb and .gltf file, each one take) in a fixed order (sorted paths), then those of shard k
+// of n: the
 // i-th take belongs to shard i mod n. Throws InputError for a missing input.
 std::vector<std::string> batch_takes(const std::vector<std::string>& inputs, std::size_t shard,
                                      std::size_t shards);

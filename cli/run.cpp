@@ -49,7 +49,7 @@ void add_unit_option(CLI::App& cmd, std::string& unit) {
 
 void add_take_args(CLI::App& cmd, TakeArgs& args) {
   cmd.add_option("files", args.files,
-                 "take file(s): BVH or glTF (.glb, .gltf); several files form one take")
+                 "take file(s): BVH, C3D or glTF (.glb, .gltf); several files form one take")
       ->required();
   add_unit_option(cmd, args.unit);
   cmd.add_option("-o,--output", args.output, "write the report to this file instead of stdout");
@@ -218,7 +218,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   std::string shard;
   CLI::App* batch = app.add_subcommand(
       "batch", "detect every take of folders or files in parallel, one JSON line per take");
-  batch->add_option("inputs", batch_options.inputs, "BVH files and folders (searched recursively)")
+  batch
+      ->add_option("inputs", batch_options.inputs,
+                   "take files and folders (searched recursively for .bvh, .c3d, .glb, .gltf)")
       ->required();
   batch->add_option("-o,--output", batch_options.output, "JSON Lines output (default stdout)");
   batch->add_option("-j,--jobs", batch_options.jobs, "parallel takes (default: all cores)");

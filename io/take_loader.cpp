@@ -81,6 +81,11 @@ Take load_take(const std::vector<std::string>& paths, const LoadOptions& options
       frames = c3d.frames;
       frame_time = 1.0 / c3d.rate;
       per_file.push_back(c3d_objects(c3d, f, metres_per_unit(*unit)));
+      if (per_file.back().empty()) {
+        throw InputError(path, 0,
+                         "no markers, expected 3D points seen on some frame that are not model "
+                         "outputs (POINT:ANGLES, FORCES...)");
+      }
       from_c3d[f] = 1;
     } else {
       throw InputError(path, 0,

@@ -12,6 +12,7 @@
 
 #include "cli/batch_command.hpp"
 #include "cli/run.hpp"
+#include "io/c3d_test_file.hpp"
 #include "io/contact_comparison.hpp"
 #include "io/contact_labels.hpp"
 #include "io/input_error.hpp"
@@ -121,6 +122,14 @@ TEST(Batch, KeepsEveryGoodTakeAndNamesTheBrokenOne) {
   std::filesystem::copy_file(test::bundled_take(), dir + "/a_good.bvh");
   std::filesystem::copy_file(test::bundled_take(), dir + "/c_good.bvh");
   std::ofstream(dir + "/b_broken.bvh") << "HIERARCHY\nROOT A\n{\n";
+  // Every take file is a take, whatever its format; other files are not.
+  test::C3dSpec markers;
+  markers.labels = {"LHEE"};
+  for (int f = 0; f < 30; ++f) {
+    markers.frames.push_back({0.0, 0.0, 50.0});
+  }
+  std::ofstream(dir + "/d_markers.c3d", std::ios::binary) << test::c3d_file(markers);
+  std::ofstream(dir + "/notes.txt") << "not a take\n";
   std::string out, err;
   EXPECT_EQ(run_cli({"batch", dir, "--jobs", "2"}, &out, &err), kExitInputError);
   std::istringstream lines(out);
@@ -129,18 +138,19 @@ TEST(Batch, KeepsEveryGoodTakeAndNamesTheBrokenOne) {
   while (std::getline(lines, line)) {
     rows.push_back(nlohmann::json::parse(line));
   }
-  ASSERT_EQ(rows.size(), 3u);
+  ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0]["schema"], "stillpoint/1");
+  EXPECT_EQ(rows[3]["schema"], "stillpoint/1") << rows[3];
   EXPECT_NE(rows[1]["file"].get<std::string>().find("b_broken.bvh"), std::string::npos);
   EXPECT_NE(rows[1]["error"].get<std::string>().find("b_broken.bvh:4: unexpected end of file"),
             std::string::npos)
       << rows[1];
   EXPECT_EQ(rows[2]["schema"], "stillpoint/1");
   EXPECT_EQ(rows[0]["constraints"], rows[2]["constraints"]);
-  EXPECT_NE(err.find("3 takes, 2 ok, 1 failed"), std::string::npos) << err;
+  EXPECT_NE(err.find("4 takes, 3 ok, 1 failed"), std::string::npos) << err;
 
   // Shards partition the takes.
-  EXPECT_EQ(batch_takes({dir}, 0, 2).size() + batch_takes({dir}, 1, 2).size(), 3u);
+  EXPECT_EQ(batch_takes({dir}, 0, 2).size() + batch_takes({dir}, 1, 2).size(), 4u);
   EXPECT_EQ(run_cli({"batch", dir, "--shard", "2/2"}, &out, &err), kExitUsage);
   EXPECT_THROW(batch_takes({dir + "/missing"}, 0, 1), InputError);
 }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "io/c3d_file.hpp"
@@ -80,6 +81,38 @@ TEST(C3dParser, MalformedFilesNameTheByteAndWhatWasExpected) {
   EXPECT_NE(message(many_frames).find("65535 frames"), std::string::npos);
   std::string parameter_past_end = good.substr(0, 512 + 40);
   EXPECT_NE(message(parameter_past_end).find("expected"), std::string::npos);
+}
+
+// Truncated at every length and with bytes changed at random (a fixed seed), a file is read
+// or refused with an InputError: never a crash, a hang or a read outside it (the sanitizer
+// build runs this too).
+TEST(C3dParser, DamagedFilesAreReadOrRefusedNeverCrash) {
+  const std::string good = test::c3d_file(two_markers());
+  std::size_t refused = 0;
+  const auto attempt = [&](const std::string& bytes) {
+    try {
+      const C3dFile f = parse_c3d(bytes, "damaged.c3d");
+      EXPECT_EQ(f.positions.size(), 3 * f.frames * f.points());
+    } catch (const InputError&) {
+      ++refused;
+    }
+  };
+  for (std::size_t n = 0; n < good.size(); n += 7) {
+    attempt(good.substr(0, n));
+  }
+  std::uint32_t state = 12345;
+  const auto next = [&]() {
+    state = state * 1664525u + 1013904223u;
+    return state >> 8;
+  };
+  for (int k = 0; k < 3000; ++k) {
+    std::string bytes = good;
+    for (int flips = 1 + static_cast<int>(next() % 4); flips > 0; --flips) {
+      bytes[next() % bytes.size()] = static_cast<char>(next() & 0xff);
+    }
+    attempt(bytes);
+  }
+  EXPECT_GT(refused, 0u);
 }
 
 TEST(C3dParser, MissingFileIsAnInputError) {

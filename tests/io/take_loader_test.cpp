@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "io/bvh_test_text.hpp"
+#include "io/c3d_test_file.hpp"
 #include "io/input_error.hpp"
 #include "test_support.hpp"
 
@@ -82,6 +83,37 @@ TEST(TakeLoader, AnArticulatedObjectInItsOwnFileIsAPropBesideTheHands) {
   EXPECT_TRUE(take.objects[5].prop);
   EXPECT_TRUE(take.objects[6].prop);
   EXPECT_EQ(take.objects[6].parent, 5u);
+}
+
+TEST(TakeLoader, C3dTakesAreInTheirPointUnits) {
+  test::C3dSpec spec;
+  spec.labels = {"LHEE", "LTOE"};
+  spec.frames = {{0, 0, 50, 150, 0, 40}, {1, 0, 50, 151, 0, 40}, {2, 0, 50, 152, 0, 40}};
+  spec.rate = 200.0;
+  spec.units = "mm";
+  const TempFile walk(test::c3d_file(spec), "walk.c3d");
+  const Take take = load_take({walk.path()});
+  EXPECT_EQ(take.frames, 3u);
+  EXPECT_EQ(take.fps, 200.0);
+  EXPECT_EQ(take.unit, Unit::mm);
+  EXPECT_FALSE(take.unit_guessed);
+  ASSERT_EQ(take.objects.size(), 2u);
+  EXPECT_FALSE(take.objects[0].prop);  // a marker on its own is no prop
+  EXPECT_EQ(take.objects[1].world[2].translation.x(), 152.0);
+  // A unit stillpoint does not know needs --unit; so does a file of model outputs only.
+  spec.units = "furlong";
+  const TempFile odd(test::c3d_file(spec), "odd.c3d");
+  EXPECT_THROW(load_take({odd.path()}), InputError);
+  EXPECT_EQ(load_take({odd.path()}, {Unit::m}).unit, Unit::m);
+  spec.units = "mm";
+  spec.angles = {"LHEE", "LTOE"};
+  const TempFile outputs(test::c3d_file(spec), "outputs.c3d");
+  try {
+    load_take({outputs.path()});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message().find("no markers"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TakeLoader, FilesThatDoNotShareAClockAreRejected) {
