@@ -8,6 +8,7 @@ add_library(stillpoint_io STATIC
   contact_comparison.cpp
   contact_labels.cpp
   detection_writer.cpp
+  file_bytes.cpp
   gltf_reader.cpp
   gltf_stream.cpp
   html_report_writer.cpp

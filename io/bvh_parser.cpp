@@ -3,17 +3,15 @@
 // channel_count numbers. body: OFFSET x y z, CHANNELS n names, JOINT name { body },
 // End Site { OFFSET x y z }, in any order, OFFSET required.
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <system_error>
 
 #include "io/bvh_file.hpp"
 #include "io/decimal.hpp"
+#include "io/file_bytes.hpp"
 #include "io/input_error.hpp"
 #include "kernel/parallel_for.hpp"
 
@@ -557,27 +555,7 @@ BvhFile parse_bvh(std::string_view text, const std::string& path, std::size_t th
 }
 
 BvhFile read_bvh(const std::string& path, std::size_t threads) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(path, 0, "is a directory, expected a BVH file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
-  }
-  std::string text;
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) {
-    throw InputError(path, 0, "cannot read its size");
-  }
-  in.seekg(0, std::ios::beg);
-  text.resize(static_cast<std::size_t>(size));
-  in.read(text.data(), size);
-  if (in.gcount() != size) {
-    throw InputError(path, 0, "cannot read the whole file");
-  }
-  return parse_bvh(text, path, threads);
+  return parse_bvh(file_bytes(path, "a BVH file"), path, threads);
 }
 
 }  // namespace stillpoint

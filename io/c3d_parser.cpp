@@ -1,15 +1,14 @@
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <optional>
 #include <string>
 
 #include "io/c3d_file.hpp"
+#include "io/file_bytes.hpp"
 #include "io/input_error.hpp"
 
 namespace stillpoint {
@@ -340,22 +339,7 @@ C3dFile parse_c3d(std::string_view bytes, const std::string& path) {
 }
 
 C3dFile read_c3d(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(path, 0, std::string("cannot open: ") + std::strerror(errno));
-  }
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) {
-    throw InputError(path, 0, "cannot read its size");
-  }
-  in.seekg(0, std::ios::beg);
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  in.read(bytes.data(), size);
-  if (in.gcount() != size) {
-    throw InputError(path, 0, "cannot read the whole file");
-  }
-  return parse_c3d(bytes, path);
+  return parse_c3d(file_bytes(path, "a C3D file"), path);
 }
 
 }  // namespace stillpoint
