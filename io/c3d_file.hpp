@@ -6,6 +6,7 @@
 // header, the parameter section and the point data are needed (analog data is skipped).
 // Intel, DEC and MIPS processor formats, integer and floating-point data.
 
+#include <array>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -26,6 +27,9 @@ struct C3dFile {
   std::size_t frames = 0;
   double rate = 0.0;  // frames per second, > 0
   std::string units;  // POINT:UNITS as written, trimmed ("mm" when absent)
+  // The world's up axis, from POINT:Y_SCREEN (the axis displayed upwards: "+Z" is 0 0 1);
+  // zero when absent or not one of +X, -X, +Y, -Y, +Z, -Z.
+  std::array<double, 3> up{0.0, 0.0, 0.0};
   // frames x points x 3, row-major, file units; NaN where the file marks a point invalid
   // (negative residual) on that frame.
   std::vector<double> positions;

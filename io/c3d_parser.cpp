@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -91,6 +92,13 @@ class Reader {
     out.units = trimmed(text("POINT", "UNITS").value_or("mm"));
     if (out.units.empty()) {
       out.units = "mm";
+    }
+    const std::string screen = trimmed(text("POINT", "Y_SCREEN").value_or(""));
+    if (screen.size() == 2 && (screen[0] == '+' || screen[0] == '-') &&
+        (std::toupper(static_cast<unsigned char>(screen[1])) >= 'X' &&
+         std::toupper(static_cast<unsigned char>(screen[1])) <= 'Z')) {
+      out.up[static_cast<std::size_t>(std::toupper(static_cast<unsigned char>(screen[1])) - 'X')] =
+          screen[0] == '+' ? 1.0 : -1.0;
     }
     out.labels = labels(points);
     for (const char* group :

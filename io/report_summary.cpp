@@ -28,6 +28,9 @@ bool is_under(const Take& take, std::size_t i, std::size_t ancestor) {
 }
 
 Eigen::Vector3d up_axis(const Take& take) {
+  if (!take.up.isZero()) {
+    return take.up;
+  }
   // Feet are below the body's centroid (not below its root: some rigs keep the root on the
   // ground).
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();

@@ -35,8 +35,9 @@ bool is_foot_name(const std::string& name);
 // Whether object i is `ancestor` or lies under it.
 bool is_under(const Take& take, std::size_t i, std::size_t ancestor);
 
-// The world's up direction (a unit axis, with its sign): the axis along which the centroid of
-// the objects stands furthest above the foot joints on average; +Y when the take has no feet.
+// The world's up direction (a unit axis, with its sign): Take::up when a file gave it;
+// otherwise the axis along which the centroid of the objects stands furthest above the foot
+// joints on average, and +Y when the take has no feet.
 Eigen::Vector3d up_axis(const Take& take);
 
 }  // namespace stillpoint

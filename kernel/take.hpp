@@ -44,6 +44,9 @@ struct Take {
   bool unit_guessed = false;
   std::string unit_reason;  // why this unit: "given with --unit" or the guess's explanation
   std::vector<Object> objects;
+  // The world's up axis (unit) when a file says so (C3D's POINT:Y_SCREEN); zero when unknown,
+  // and reports then infer it from where the feet are.
+  Eigen::Vector3d up = Eigen::Vector3d::Zero();
 
   double duration() const { return frames > 1 ? static_cast<double>(frames - 1) / fps : 0.0; }
 };

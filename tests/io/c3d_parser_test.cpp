@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -42,6 +43,7 @@ TEST(C3dParser, EveryProcessorFormatAndDataType) {
       EXPECT_EQ(f.first_frame, 1u);
       EXPECT_EQ(f.rate, 120.0);
       EXPECT_EQ(f.units, "mm");
+      EXPECT_EQ(f.up, (std::array<double, 3>{0.0, 0.0, 1.0}));  // Y_SCREEN "+Z"
       // Floats and multiples of 0.25 are exact.
       EXPECT_EQ(f.at(0, 0)[0], 1.5);
       EXPECT_EQ(f.at(0, 0)[1], -2.25);

@@ -114,6 +114,7 @@ inline std::string c3d_file(const C3dSpec& s) {
   scalar32("SCALE", s.scale);
   scalar32("RATE", s.rate);
   strings("UNITS", {s.units});
+  strings("Y_SCREEN", {"+Z"});
   strings("LABELS", s.labels);
   if (!s.angles.empty()) {
     strings("ANGLES", s.angles);

@@ -171,6 +171,7 @@ TEST(Props, ViconBoxFromC3dMarkersIsHeldWheneverItMoves) {
   EXPECT_EQ(take.frames, 580u);
   EXPECT_EQ(take.fps, 100.0);
   EXPECT_EQ(take.unit, Unit::mm);
+  EXPECT_EQ(take.up, Eigen::Vector3d::UnitZ());  // POINT:Y_SCREEN
   ASSERT_TRUE(find_object(take, "boite"));
   EXPECT_TRUE(take.objects[*find_object(take, "boite")].prop);
   ASSERT_TRUE(find_object(take, "Daphnee:WRIST"));
