@@ -52,6 +52,7 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
   j["schema"] = "stillpoint/1";
   j["take"] = {{"files", take.files},
                {"frames", take.frames},
+               {"file_first_frame", take.file_first_frame},
                {"fps", take.fps},
                {"frame_time", take.frame_time},
                {"unit", std::string(unit_name(take.unit))},
@@ -99,9 +100,13 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
   for (std::size_t i = 0; i < take.files.size(); ++i) {
     out << (i ? "          " : "take      ") << take.files[i] << '\n';
   }
-  std::snprintf(line, sizeof line, "frames    %zu at %g fps (%.3f s)\n", take.frames, take.fps,
+  std::snprintf(line, sizeof line, "frames    %zu at %g fps (%.3f s)", take.frames, take.fps,
                 take.duration());
   out << line;
+  if (take.file_first_frame != 0) {
+    out << ", numbered from " << take.file_first_frame << " in the file";
+  }
+  out << '\n';
   std::snprintf(line, sizeof line, "unit      %s, %g m per unit (%s)\n",
                 std::string(unit_name(take.unit)).c_str(), take.metres_per_unit,
                 take.unit_guessed ? "guessed, see --unit" : take.unit_reason.c_str());

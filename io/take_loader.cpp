@@ -87,6 +87,9 @@ Take load_take(const std::vector<std::string>& paths, const LoadOptions& options
                          "outputs (POINT:ANGLES, FORCES...)");
       }
       from_c3d[f] = 1;
+      if (f == 0) {
+        take.file_first_frame = c3d.first_frame;
+      }
       if (take.up.isZero()) {
         take.up = Eigen::Vector3d(c3d.up[0], c3d.up[1], c3d.up[2]);
       }

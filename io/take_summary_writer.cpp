@@ -29,8 +29,11 @@ void write_take_summary_text(std::ostream& out, const Take& take) {
   for (std::size_t i = 0; i < take.files.size(); ++i) {
     out << (i ? ", " : "") << take.files[i];
   }
+  out << '\n' << "frames:   " << take.frames;
+  if (take.file_first_frame != 0) {
+    out << " (the file numbers them from " << take.file_first_frame << ")";
+  }
   out << '\n'
-      << "frames:   " << take.frames << '\n'
       << "fps:      " << take.fps << " (frame time " << take.frame_time << " s)\n"
       << "duration: " << std::fixed << std::setprecision(3) << take.duration() << " s\n";
   out.flags(flags);
@@ -48,6 +51,7 @@ void write_take_summary_json(std::ostream& out, const Take& take) {
   nlohmann::ordered_json j;
   j["files"] = take.files;
   j["frames"] = take.frames;
+  j["file_first_frame"] = take.file_first_frame;
   j["fps"] = take.fps;
   j["frame_time"] = take.frame_time;
   j["duration"] = take.duration();

@@ -37,6 +37,9 @@ struct Object {
 struct Take {
   std::vector<std::string> files;  // as given, in order
   std::size_t frames = 0;
+  // The files' own number of frame 0: a C3D file's first frame (its header; frames are
+  // numbered from there, often 1); 0 for BVH and glTF. Frames are 0-based everywhere else.
+  std::size_t file_first_frame = 0;
   double frame_time = 0.0;  // seconds, as written in the file(s)
   double fps = 0.0;         // frames per second; see fps_from_frame_time
   Unit unit = Unit::m;

@@ -26,7 +26,7 @@ endfunction()
 set(header "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n}\nMOTION\n")
 
 cli_test(info_text 0 ARGS info ${take} OUT "frames:   994")
-cli_test(info_json 0 ARGS info --format json ${take} OUT "\"frames\":994,\"fps\":120.0")
+cli_test(info_json 0 ARGS info --format json ${take} OUT "\"frames\":994,\"file_first_frame\":0,\"fps\":120.0")
 cli_test(detect_runs 0 ARGS detect ${take} OUT "cmu")
 cli_test(help 0 ARGS --help OUT "Usage")
 cli_test(info_help 0 ARGS info --help OUT "Examples")

@@ -36,11 +36,14 @@ TEST(GaitEvents, FootStrikesAndFootOffsBoundTheFeetsConstraints) {
   }
   const Take take = load_take({dir + "/c3dorg_pyCGM2_CGM24_Walking01_events.c3d"});
   ASSERT_EQ(take.frames, 493u);
+  EXPECT_EQ(take.file_first_frame, 63u);
   DetectionSettings settings;
   settings.references = {"world"};
   const Detection d = detect_constraints(take, settings);
-  // Seconds since the capture's start; the file's first frame is 63 at 100 Hz.
-  const auto row = [](double t) { return static_cast<long>(std::lround(t * 100.0)) + 1 - 63; };
+  // Seconds since the capture's start (frame 1) at 100 Hz, to the take's 0-based frames.
+  const auto row = [&](double t) {
+    return static_cast<long>(std::lround(t * 100.0)) + 1 - static_cast<long>(take.file_first_frame);
+  };
   struct Event {
     char side;
     bool strike;
