@@ -188,7 +188,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       "  stillpoint detect walk.bvh\n"
       "  stillpoint detect --unit cm --format json -o walk.json --html walk.html walk.bvh\n"
       "  stillpoint detect --references world,Ball --objects RightHand,Ball dance.bvh\n"
-      "  stillpoint detect --references all --drift-tolerance 0.01 take.bvh");
+      "  stillpoint detect --references all --drift-tolerance 0.01 take.bvh\n"
+      "  stillpoint detect --references world --format csv trial.c3d");
 
   CompareArgs compare_args;
   CLI::App* compare = app.add_subcommand(
