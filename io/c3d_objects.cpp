@@ -220,6 +220,29 @@ bool coordinate_system(const C3dFile& file, std::size_t o, std::size_t a, std::s
   return any;
 }
 
+// The group a marker's label names: the subject before a colon ("box:corner", as Vicon
+// writes them); without one, the label without its trailing number or its last part after
+// '_' or '-' ("Box_3", "box3", "box-front"); empty for a label with none of these ("LHEE").
+std::string marker_group(const std::string& label) {
+  const std::size_t colon = label.find(':');
+  if (colon != std::string::npos) {
+    return label.substr(0, colon);
+  }
+  const auto is_separator = [](char c) { return c == '_' || c == '-' || c == ' ' || c == '.'; };
+  std::string stem = label;
+  while (!stem.empty() && stem.back() >= '0' && stem.back() <= '9') {
+    stem.pop_back();
+  }
+  if (stem.size() == label.size()) {
+    const std::size_t cut = label.find_last_of("_- .");
+    stem = cut == std::string::npos ? std::string() : label.substr(0, cut);
+  }
+  while (!stem.empty() && is_separator(stem.back())) {
+    stem.pop_back();
+  }
+  return stem;
+}
+
 // The segment of a modelled coordinate system: points `o`, `a`, `l`, `p` (origin, anterior,
 // lateral and proximal axis ends, as Vicon's Plug-in Gait and pyCGM2 write them). Its
 // rotation has columns a - o, the part of l - o orthogonal to it, and their cross product;
@@ -296,11 +319,11 @@ std::vector<Object> c3d_objects(const C3dFile& file, std::size_t file_index,
       }
       continue;
     }
-    const std::size_t colon = label.find(':');
-    const std::string group = colon == std::string::npos ? label : label.substr(0, colon);
-    auto& members = groups[colon == std::string::npos ? "\n" + label : group];
+    const std::string group = marker_group(label);
+    const std::string key = group.empty() ? "\n" + label : group;
+    auto& members = groups[key];
     if (members.empty()) {
-      group_order.push_back(colon == std::string::npos ? "\n" + label : group);
+      group_order.push_back(key);
     }
     members.push_back(p);
   }

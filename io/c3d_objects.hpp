@@ -15,7 +15,8 @@ namespace stillpoint {
 constexpr double kRigidClusterSpread = 0.005;
 
 // Objects from the markers of `file` (positions in its units, file index `file_index`):
-// - the markers of one group (labels "group:marker", Vicon's subject prefix) whose distances
+// - the markers of one group (labels "group:marker", Vicon's subject prefix; without a colon,
+//   labels that differ only in a trailing number or last "_part": "Box_1", "Box_2") whose distances
 //   stay fixed within kRigidClusterSpread (converted with metres_per_unit), at least three
 //   not on one line, form one rigid object named after the group, a prop: its pose is the
 //   least-squares rigid motion (Kabsch) of its markers from their positions on the first

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -100,6 +103,28 @@ TEST(C3dObjects, MarkersOnSkinAreNoCluster) {
   EXPECT_FALSE(objects[0].prop);
   // The limit is physical: in a file in micrometres the same slide is 20 um, a rigid body.
   EXPECT_EQ(c3d_objects(file, 0, 1e-6).size(), 3u);
+}
+
+TEST(C3dObjects, ClustersWithoutASubjectPrefixAreFoundByTheirLabelsStem) {
+  C3dFile file = scene(6);
+  const std::vector<std::vector<std::string>> namings{
+      {"Box_1", "Box_2", "Box_3", "Box_4"},
+      {"box1", "box2", "box3", "box10"},
+      {"Box_front", "Box_back", "Box_left", "Box_top"}};
+  for (const std::vector<std::string>& names : namings) {
+    std::copy(names.begin(), names.end(), file.labels.begin());
+    const std::vector<Object> objects = c3d_objects(file, 0, 0.001);
+    ASSERT_EQ(objects.size(), 3u) << names[0];
+    EXPECT_EQ(objects[0].name, names[0].substr(0, 3));
+    EXPECT_TRUE(objects[0].prop);
+  }
+  // Labels that share no stem stay markers of their own, however rigid.
+  const std::vector<std::string> plain{"LHEE", "LTOE", "LANK", "LKNE"};
+  std::copy(plain.begin(), plain.end(), file.labels.begin());
+  const std::vector<Object> objects = c3d_objects(file, 0, 0.001);
+  ASSERT_EQ(objects.size(), 6u);
+  EXPECT_EQ(objects[0].name, "LHEE");
+  EXPECT_FALSE(objects[0].prop);
 }
 
 TEST(C3dObjects, ModelOutputsAndUnseenMarkersAreLeftOut) {
