@@ -17,8 +17,9 @@ bool seen(const double* p) {
 }
 
 // One marker's positions on every frame, gaps filled (c3d_objects.hpp); empty when it is never
-// seen.
-std::vector<Eigen::Vector3d> filled_track(const C3dFile& file, std::size_t point) {
+// seen. `filled` counts the frames filled in.
+std::vector<Eigen::Vector3d> filled_track(const C3dFile& file, std::size_t point,
+                                          std::size_t* filled = nullptr) {
   std::vector<std::size_t> frames;
   for (std::size_t f = 0; f < file.frames; ++f) {
     if (seen(file.at(f, point))) {
@@ -28,6 +29,9 @@ std::vector<Eigen::Vector3d> filled_track(const C3dFile& file, std::size_t point
   std::vector<Eigen::Vector3d> out;
   if (frames.empty()) {
     return out;
+  }
+  if (filled != nullptr) {
+    *filled = file.frames - frames.size();
   }
   const auto pos = [&](std::size_t f) { return Eigen::Vector3d(file.at(f, point)); };
   out.resize(file.frames);
@@ -162,6 +166,7 @@ std::optional<Object> cluster_object(const C3dFile& file, const std::vector<std:
       posed[f] = 1;
     }
   }
+  o.filled_frames = static_cast<std::size_t>(std::count(posed.begin(), posed.end(), 0));
   // Unposed frames: interpolated between the posed frames around them, held at the ends.
   std::optional<std::size_t> before;
   for (std::size_t f = 0; f < file.frames; ++f) {
@@ -253,6 +258,10 @@ Object axes_object(const C3dFile& file, std::size_t o, std::size_t a, std::size_
                                      tl = filled_track(file, l), tp = filled_track(file, p);
   Object obj;
   obj.world.resize(file.frames);
+  for (std::size_t f = 0; f < file.frames; ++f) {
+    obj.filled_frames +=
+        !(seen(file.at(f, o)) && seen(file.at(f, a)) && seen(file.at(f, l)) && seen(file.at(f, p)));
+  }
   std::vector<double> lengths;
   for (std::size_t f = 0; f < file.frames; ++f) {
     const Eigen::Vector3d e1 = (ta[f] - to[f]).normalized();
@@ -354,11 +363,13 @@ std::vector<Object> c3d_objects(const C3dFile& file, std::size_t file_index,
       }
     }
     for (const std::size_t m : members) {
-      const std::vector<Eigen::Vector3d> track = filled_track(file, m);
+      std::size_t filled = 0;
+      const std::vector<Eigen::Vector3d> track = filled_track(file, m, &filled);
       if (track.empty()) {
         continue;
       }
       Object o;
+      o.filled_frames = filled;
       o.world.resize(file.frames);
       for (std::size_t f = 0; f < file.frames; ++f) {
         o.world[f].translation = track[f];

@@ -32,6 +32,9 @@ struct Object {
   // joint to its children; detection inflates it by a radius. A single point when the
   // object has no children or its children sit on the joint.
   std::vector<Eigen::Vector3d> zone{Eigen::Vector3d::Zero()};
+  // Frames whose pose was interpolated, not measured: a C3D marker not seen, a cluster with
+  // fewer than three of its markers seen (io/c3d_objects.hpp). 0 for BVH and glTF.
+  std::size_t filled_frames = 0;
 };
 
 struct Take {
