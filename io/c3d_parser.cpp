@@ -108,6 +108,7 @@ class Reader {
       }
     }
     read_points(out, (data_start - 1) * kBlock, analog_words, scale);
+    read_plates(out, (data_start - 1) * kBlock, points, analog_words, scale);
     return out;
   }
 
@@ -331,6 +332,81 @@ class Reader {
           xyz[0] = xyz[1] = xyz[2] = nan;
         }
       }
+    }
+  }
+
+  // An array parameter's values as doubles (int16 or float), empty when absent.
+  std::vector<double> values(const std::string& group, const std::string& name) const {
+    std::vector<double> out;
+    const Parameter* p = find(group, name);
+    if (p == nullptr || (p->type != 2 && p->type != 4)) {
+      return out;
+    }
+    const std::size_t size = static_cast<std::size_t>(p->type);
+    for (std::size_t k = 0; k < p->bytes / size; ++k) {
+      out.push_back(p->type == 4 ? f32(p->data + 4 * k)
+                                 : static_cast<double>(i16(p->data + 2 * k)));
+    }
+    return out;
+  }
+
+  // The vertical load of each force plate (C3dFile::plate_loads). The analog words of a frame
+  // follow its points: for each of its samples, one word per channel.
+  void read_plates(C3dFile& out, std::size_t at, std::size_t points, std::size_t analog_words,
+                   double scale) const {
+    const std::size_t channels = integer("ANALOG", "USED").value_or(0);
+    if (channels == 0 || analog_words == 0 || analog_words % channels != 0) {
+      return;
+    }
+    const std::size_t samples = analog_words / channels;
+    const std::vector<double> kinds = values("FORCE_PLATFORM", "TYPE");
+    const std::vector<double> table = values("FORCE_PLATFORM", "CHANNEL");
+    const Parameter* channel_param = find("FORCE_PLATFORM", "CHANNEL");
+    const std::size_t rows =
+        channel_param != nullptr && !channel_param->dims.empty() ? channel_param->dims[0] : 0;
+    const std::vector<double> offsets = values("ANALOG", "OFFSET");
+    const std::vector<double> scales = values("ANALOG", "SCALE");
+    const double general = real("ANALOG", "GEN_SCALE").value_or(1.0);
+    const bool real_data = scale < 0.0;
+    const std::size_t word = real_data ? 4 : 2;
+    const std::size_t per_frame = (4 * points + analog_words) * word;
+    for (std::size_t plate = 0; plate < kinds.size(); ++plate) {
+      // The plate's vertical channels, 0-based: Fz for types 1 and 2, fz1..fz4 for type 3.
+      std::vector<std::size_t> vertical;
+      const int kind = static_cast<int>(kinds[plate]);
+      const std::vector<std::size_t> rows_used = kind == 1 || kind == 2
+                                                     ? std::vector<std::size_t>{2}
+                                                 : kind == 3 ? std::vector<std::size_t>{4, 5, 6, 7}
+                                                             : std::vector<std::size_t>{};
+      for (const std::size_t r : rows_used) {
+        const std::size_t k = plate * rows + r;
+        if (r < rows && k < table.size() && table[k] >= 1 &&
+            table[k] <= static_cast<double>(channels)) {
+          vertical.push_back(static_cast<std::size_t>(table[k]) - 1);
+        }
+      }
+      if (vertical.empty() || vertical.size() != rows_used.size()) {
+        continue;
+      }
+      std::vector<double> load(out.frames, 0.0);
+      for (std::size_t f = 0; f < out.frames; ++f) {
+        const std::size_t first = at + f * per_frame + 4 * points * word;
+        double sum = 0.0;
+        for (std::size_t s = 0; s < samples; ++s) {
+          double fz = 0.0;
+          for (const std::size_t c : vertical) {
+            const std::size_t q = first + (s * channels + c) * word;
+            const double raw = real_data ? f32(q) : static_cast<double>(i16(q));
+            const double offset = c < offsets.size() ? offsets[c] : 0.0;
+            const double channel_scale = c < scales.size() ? scales[c] : 1.0;
+            fz += (raw - offset) * general * channel_scale;
+          }
+          sum += std::abs(fz);
+        }
+        load[f] = std::isfinite(sum) ? sum / static_cast<double>(samples) : 0.0;
+      }
+      out.plate_loads.push_back(std::move(load));
+      out.plate_numbers.push_back(plate + 1);
     }
   }
 

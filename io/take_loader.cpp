@@ -87,6 +87,9 @@ Take load_take(const std::vector<std::string>& paths, const LoadOptions& options
                          "outputs (POINT:ANGLES, FORCES...)");
       }
       from_c3d[f] = 1;
+      for (std::size_t k = 0; k < c3d.plate_loads.size(); ++k) {
+        take.force_plates.push_back({f, c3d.plate_numbers[k], c3d.plate_loads[k]});
+      }
       if (f == 0) {
         take.file_first_frame = c3d.first_frame;
       }

@@ -48,6 +48,21 @@ void write_take_summary_text(std::ostream& out, const Take& take) {
       write_tree(out, take, i, 0);
     }
   }
+  if (!take.force_plates.empty()) {
+    out << "force plates: " << take.force_plates.size() << '\n';
+  }
+  for (const ForcePlate& p : take.force_plates) {
+    out << "  plate " << p.number;
+    if (take.files.size() > 1) {
+      out << " of " << take.files[p.file];
+    }
+    out << ", loaded (over " << kPlateContactNewtons << " N) on frames";
+    const auto spans = p.loaded(kPlateContactNewtons);
+    for (std::size_t k = 0; k < spans.size(); ++k) {
+      out << (k ? ", " : " ") << spans[k].first << '-' << spans[k].second;
+    }
+    out << (spans.empty() ? " none\n" : "\n");
+  }
 }
 
 void write_take_summary_json(std::ostream& out, const Take& take) {
@@ -74,6 +89,16 @@ void write_take_summary_json(std::ostream& out, const Take& take) {
     objects.push_back(std::move(e));
   }
   j["objects"] = std::move(objects);
+  nlohmann::ordered_json plates = nlohmann::ordered_json::array();
+  for (const ForcePlate& p : take.force_plates) {
+    nlohmann::ordered_json e;
+    e["file"] = take.files[p.file];
+    e["number"] = p.number;
+    e["threshold"] = kPlateContactNewtons;
+    e["loaded"] = p.loaded(kPlateContactNewtons);
+    plates.push_back(std::move(e));
+  }
+  j["force_plates"] = std::move(plates);
   out << j.dump() << '\n';
 }
 

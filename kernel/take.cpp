@@ -29,6 +29,20 @@ void mark_props(std::vector<Object>& objects) {
   }
 }
 
+std::vector<std::pair<std::size_t, std::size_t>> ForcePlate::loaded(double newtons) const {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t f = 0; f < load.size(); ++f) {
+    if (load[f] > newtons) {
+      if (out.empty() || out.back().second + 1 != f) {
+        out.emplace_back(f, f);
+      } else {
+        out.back().second = f;
+      }
+    }
+  }
+  return out;
+}
+
 std::optional<std::size_t> find_object(const Take& take, std::string_view name) {
   for (std::size_t i = 0; i < take.objects.size(); ++i) {
     if (take.objects[i].name == name) {

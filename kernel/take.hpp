@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -37,6 +38,17 @@ struct Object {
   std::size_t filled_frames = 0;
 };
 
+// A force plate's vertical load on every frame of the take (C3D FORCE_PLATFORM and its analog
+// channels): an independent contact signal, for validation.
+struct ForcePlate {
+  std::size_t file = 0;      // index into Take::files
+  std::size_t number = 1;    // its number in that file, 1-based
+  std::vector<double> load;  // per frame, N: the mean |Fz| over the frame's analog samples
+
+  // Frames [first, last] on which the load exceeds `newtons`, in order.
+  std::vector<std::pair<std::size_t, std::size_t>> loaded(double newtons) const;
+};
+
 struct Take {
   std::vector<std::string> files;  // as given, in order
   std::size_t frames = 0;
@@ -53,6 +65,7 @@ struct Take {
   // The world's up axis (unit) when a file says so (C3D's POINT:Y_SCREEN); zero when unknown,
   // and reports then infer it from where the feet are.
   Eigen::Vector3d up = Eigen::Vector3d::Zero();
+  std::vector<ForcePlate> force_plates;
 
   double duration() const { return frames > 1 ? static_cast<double>(frames - 1) / fps : 0.0; }
 };

@@ -55,6 +55,32 @@ TEST(C3dParser, EveryProcessorFormatAndDataType) {
   }
 }
 
+// A type-2 force plate on channels 1-6 of 7, two analog samples per frame: its vertical load
+// is the mean |Fz| of the frame's samples, offset and scale applied.
+TEST(C3dParser, ForcePlateLoadsFromTheirAnalogChannels) {
+  for (const double scale : {-0.1, 0.25}) {
+    test::C3dSpec spec = two_markers();
+    spec.scale = scale;
+    spec.analog_channels = 7;
+    spec.analog_words = 14;
+    spec.analog_scale = 2.0;
+    spec.analog_offset = 10;
+    // Fz (channel 3) raw 10 and 10 on frame 0 (no load), -190 and -390 on frame 1.
+    spec.analog = {{0, 0, 10, 0, 0, 0, 5, 0, 0, 10, 0, 0, 0, 5},
+                   {0, 0, -190, 0, 0, 0, 5, 0, 0, -390, 0, 0, 0, 5}};
+    spec.plate_type = 2;
+    spec.plate_channels = {1, 2, 3, 4, 5, 6};
+    const C3dFile f = parse_c3d(test::c3d_file(spec), "plate.c3d");
+    SCOPED_TRACE(scale);
+    ASSERT_EQ(f.plate_loads.size(), 1u);
+    EXPECT_EQ(f.plate_numbers, std::vector<std::size_t>{1});
+    EXPECT_EQ(f.plate_loads[0], (std::vector<double>{0.0, 600.0}));  // (200 + 400) * 2 / 2
+    // A plate on channels the file does not have is left out.
+    spec.plate_channels = {1, 2, 9, 4, 5, 6};
+    EXPECT_TRUE(parse_c3d(test::c3d_file(spec), "plate.c3d").plate_loads.empty());
+  }
+}
+
 TEST(C3dParser, MalformedFilesNameTheByteAndWhatWasExpected) {
   const std::string good = test::c3d_file(two_markers());
   const auto message = [](const std::string& bytes) {

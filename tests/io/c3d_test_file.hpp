@@ -1,6 +1,8 @@
 #pragma once
 // A minimal C3D writer for tests: header, POINT parameters and point data, in Intel, DEC or
-// MIPS format, floating-point or integer. Analog data is `analog_words` zeros per frame.
+// MIPS format, floating-point or integer. Analog data is `analog_words` words per frame: the
+// frame's `analog` values, or zeros; with `analog_channels`, the ANALOG group is written too,
+// and with `plate_type` one force plate on `plate_channels` (1-based).
 
 #include <cmath>
 #include <cstdint>
@@ -19,6 +21,12 @@ struct C3dSpec {
   double scale = -0.1;  // < 0: floating-point data; > 0: integers times scale
   unsigned analog_words = 0;
   std::vector<std::string> angles;  // POINT:ANGLES
+  unsigned analog_channels = 0;
+  std::vector<std::vector<double>> analog;  // per frame, analog_words raw values
+  double analog_scale = 1.0;                // ANALOG:SCALE of every channel
+  int analog_offset = 0;                    // ANALOG:OFFSET of every channel
+  int plate_type = 0;
+  std::vector<int> plate_channels;
 };
 
 class C3dBytes {
@@ -83,21 +91,32 @@ inline std::string c3d_file(const C3dSpec& s) {
   // Parameter section first, to know where the data starts.
   C3dBytes p(s.processor);
   p.u8(1), p.u8(0x50), p.u8(0), p.u8(s.processor);
-  const std::string group = "POINT";
-  p.u8(static_cast<int>(group.size()));
-  p.u8(-1);
-  p.bytes += group;
-  p.i16(3);
-  p.u8(0);
+  int group_id = 0;
+  const auto group = [&](const std::string& name) {
+    p.u8(static_cast<int>(name.size()));
+    p.u8(-(++group_id));
+    p.bytes += name;
+    p.i16(3);
+    p.u8(0);
+  };
+  group("POINT");
   const auto scalar16 = [&](const std::string& name, int v) {
     C3dBytes d(s.processor);
     d.i16(v);
-    c3d_parameter(p, 1, name, 2, {}, d.bytes);
+    c3d_parameter(p, group_id, name, 2, {}, d.bytes);
+  };
+  const auto array16 = [&](const std::string& name, const std::vector<int>& dims,
+                           const std::vector<int>& v) {
+    C3dBytes d(s.processor);
+    for (const int x : v) {
+      d.i16(x);
+    }
+    c3d_parameter(p, group_id, name, 2, dims, d.bytes);
   };
   const auto scalar32 = [&](const std::string& name, double v) {
     C3dBytes d(s.processor);
     d.f32(v);
-    c3d_parameter(p, 1, name, 4, {}, d.bytes);
+    c3d_parameter(p, group_id, name, 4, {}, d.bytes);
   };
   const auto strings = [&](const std::string& name, const std::vector<std::string>& v) {
     std::size_t width = 1;
@@ -108,7 +127,7 @@ inline std::string c3d_file(const C3dSpec& s) {
     for (const std::string& x : v) {
       d += x + std::string(width - x.size(), ' ');
     }
-    c3d_parameter(p, 1, name, -1, {static_cast<int>(width), static_cast<int>(v.size())}, d);
+    c3d_parameter(p, group_id, name, -1, {static_cast<int>(width), static_cast<int>(v.size())}, d);
   };
   scalar16("USED", static_cast<int>(points));
   scalar32("SCALE", s.scale);
@@ -118,6 +137,24 @@ inline std::string c3d_file(const C3dSpec& s) {
   strings("LABELS", s.labels);
   if (!s.angles.empty()) {
     strings("ANGLES", s.angles);
+  }
+  if (s.analog_channels > 0) {
+    group("ANALOG");
+    const int n = static_cast<int>(s.analog_channels);
+    scalar16("USED", n);
+    scalar32("GEN_SCALE", 1.0);
+    array16("OFFSET", {n}, std::vector<int>(s.analog_channels, s.analog_offset));
+    C3dBytes scales(s.processor);
+    for (unsigned k = 0; k < s.analog_channels; ++k) {
+      scales.f32(s.analog_scale);
+    }
+    c3d_parameter(p, group_id, "SCALE", 4, {n}, scales.bytes);
+  }
+  if (s.plate_type != 0) {
+    group("FORCE_PLATFORM");
+    scalar16("USED", 1);
+    array16("TYPE", {1}, {s.plate_type});
+    array16("CHANNEL", {static_cast<int>(s.plate_channels.size()), 1}, s.plate_channels);
   }
   p.u8(0), p.u8(0);  // end of the parameters
   p.pad_to_block();
@@ -139,7 +176,8 @@ inline std::string c3d_file(const C3dSpec& s) {
   h.pad_to_block();
 
   C3dBytes d(s.processor);
-  for (const std::vector<double>& f : s.frames) {
+  for (std::size_t fi = 0; fi < frames; ++fi) {
+    const std::vector<double>& f = s.frames[fi];
     for (std::size_t k = 0; k < points; ++k) {
       const bool seen = !std::isnan(f[3 * k]);
       for (int c = 0; c < 3; ++c) {
@@ -157,7 +195,8 @@ inline std::string c3d_file(const C3dSpec& s) {
       }
     }
     for (unsigned a = 0; a < s.analog_words; ++a) {
-      s.scale < 0 ? d.f32(0.0) : d.i16(0);
+      const double v = fi < s.analog.size() ? s.analog[fi][a] : 0.0;
+      s.scale < 0 ? d.f32(v) : d.i16(static_cast<int>(v));
     }
   }
   std::string out = h.bytes;  // block 1; the parameters from block 2

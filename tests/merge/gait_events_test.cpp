@@ -1,6 +1,7 @@
 // The labelled gait events of a real over-ground walk (../shared/data/mocap, skipped when
 // absent; events from MANIFEST.md): each foot strike starts, and each foot off ends, a
-// constraint of that foot against the world.
+// constraint of that foot against the world; and the force plate's loaded frames are one
+// foot's contact.
 
 #include <algorithm>
 #include <cmath>
@@ -93,6 +94,25 @@ TEST(GaitEvents, FootStrikesAndFootOffsBoundTheFeetsConstraints) {
   // Within 80 ms each and 30 ms on average, at 100 Hz.
   EXPECT_LE(worst, 8);
   EXPECT_LE(static_cast<double>(total) / static_cast<double>(events.size()), 3.0);
+
+  // The force plate, a second and independent signal: while it is loaded, one foot is in
+  // contact, from within 50 ms of the load's onset to within 50 ms of its end.
+  ASSERT_EQ(take.force_plates.size(), 1u);
+  const auto spans = take.force_plates[0].loaded(20.0);
+  ASSERT_EQ(spans.size(), 1u);
+  bool matched = false;
+  for (const int side : {0, 1}) {
+    for (std::size_t k = 0; k < onsets[side].size(); ++k) {
+      const long onset_error = onsets[side][k] - static_cast<long>(spans[0].first);
+      const long end_error = offsets[side][k] - static_cast<long>(spans[0].second);
+      if (std::labs(onset_error) <= 5 && std::labs(end_error) <= 5) {
+        std::printf("plate loaded %zu-%zu: %c foot in contact %ld-%ld\n", spans[0].first,
+                    spans[0].second, "LR"[side], onsets[side][k], offsets[side][k]);
+        matched = true;
+      }
+    }
+  }
+  EXPECT_TRUE(matched);
 }
 
 }  // namespace
