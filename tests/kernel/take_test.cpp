@@ -76,6 +76,15 @@ TEST(Take, PropsAreLoneRootsAndSmallHierarchiesBesideASkeleton) {
   EXPECT_EQ(props(hierarchy(parents)), expected);
 }
 
+TEST(Take, ForcePlateLoadedFrames) {
+  ForcePlate plate;
+  plate.load = {0, 25, 30, 5, 21, 20, 40};
+  using Spans = std::vector<std::pair<std::size_t, std::size_t>>;
+  EXPECT_EQ(plate.loaded(20.0), (Spans{{1, 2}, {4, 4}, {6, 6}}));  // over, not at, 20 N
+  EXPECT_EQ(plate.loaded(100.0), Spans{});
+  EXPECT_EQ(plate.loaded(-1.0), (Spans{{0, 6}}));
+}
+
 TEST(RigidTransform, InverseAndComposition) {
   RigidTransform a;
   a.rotation = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
