@@ -149,6 +149,7 @@ Take load_take(const std::vector<std::string>& paths, const LoadOptions& options
     c3d_prop.push_back(o.prop);
   }
   mark_props(take.objects);
+  mark_detached_props(take.objects);
   for (std::size_t k = 0; k < take.objects.size(); ++k) {
     if (from_c3d[take.objects[k].file]) {
       take.objects[k].prop = c3d_prop[k] != 0;

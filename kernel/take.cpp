@@ -43,6 +43,50 @@ std::vector<std::pair<std::size_t, std::size_t>> ForcePlate::loaded(double newto
   return out;
 }
 
+void mark_detached_props(std::vector<Object>& objects) {
+  const std::size_t n = objects.size();
+  std::vector<std::size_t> subtree(n, 1);  // objects in each object's subtree
+  for (std::size_t i = n; i-- > 0;) {
+    if (objects[i].parent) {
+      assert(*objects[i].parent < i);
+      subtree[*objects[i].parent] += subtree[i];
+    }
+  }
+  std::vector<char> detached(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Object& o = objects[i];
+    if (!o.parent || subtree[i] > kMaxPropParts || o.world.empty()) {
+      continue;
+    }
+    const std::vector<RigidTransform>& parent = objects[*o.parent].world;
+    if (parent.size() != o.world.size()) {
+      continue;
+    }
+    std::vector<Eigen::Vector3d> offset(o.world.size());
+    std::vector<double> length(o.world.size());
+    for (std::size_t f = 0; f < o.world.size(); ++f) {
+      offset[f] = parent[f].rotation.transpose() * (o.world[f].translation - parent[f].translation);
+      length[f] = offset[f].norm();
+    }
+    const auto mid = length.begin() + static_cast<std::ptrdiff_t>(length.size() / 2);
+    std::nth_element(length.begin(), mid, length.end());
+    double change = 0.0;
+    for (const Eigen::Vector3d& v : offset) {
+      change = std::max(change, (v - offset.front()).norm());
+    }
+    detached[i] = change > kDetachedOffsetChange * *mid && change > 0.0;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    // A detached object's subtree: every object with a detached ancestor (or itself).
+    for (std::optional<std::size_t> k = i; k; k = objects[*k].parent) {
+      if (detached[*k]) {
+        objects[i].prop = true;
+        break;
+      }
+    }
+  }
+}
+
 std::optional<std::size_t> find_object(const Take& take, std::string_view name) {
   for (std::size_t i = 0; i < take.objects.size(); ++i) {
     if (take.objects[i].name == name) {

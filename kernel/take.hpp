@@ -86,6 +86,18 @@ constexpr std::size_t kMaxPropParts = 4;
 // own, is not a prop.
 void mark_props(std::vector<Object>& objects);
 
+// A joint whose offset from its parent changes by more than this fraction of its median
+// length over the take is no bone: bones keep their length (position channels on every joint
+// repeat the OFFSET), a ball carried in a skeleton's hierarchy does not.
+constexpr double kDetachedOffsetChange = 0.2;
+
+// Sets `prop` on every object of a subtree of at most kMaxPropParts objects whose root is a
+// child object that is detached from its parent (kDetachedOffsetChange, measured on the world
+// poses): a prop written inside a skeleton's hierarchy, such as a ball under the hips with
+// channels of its own. A detached joint with a larger subtree carries a skeleton (the hips
+// under a ground-level root that stays put) and is left alone.
+void mark_detached_props(std::vector<Object>& objects);
+
 // Index of the object called `name`, or nullopt.
 std::optional<std::size_t> find_object(const Take& take, std::string_view name);
 

@@ -46,8 +46,8 @@ UnitGuess guess_unit(const Take& take) {
   bool body = false;
   bool hand = false;
   for (std::size_t i = 0; i < take.objects.size(); ++i) {
-    if (root_of(take, i) != best) {
-      continue;
+    if (root_of(take, i) != best || take.objects[i].prop) {
+      continue;  // a prop inside the hierarchy (mark_detached_props) is not the body
     }
     members.push_back(i);
     const std::string& n = take.objects[i].name;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <Eigen/Geometry>
 
 namespace stillpoint {
@@ -74,6 +76,53 @@ TEST(Take, PropsAreLoneRootsAndSmallHierarchiesBesideASkeleton) {
   }
   std::vector<bool> expected(parents.size(), false);
   EXPECT_EQ(props(hierarchy(parents)), expected);
+}
+
+// Objects of one hierarchy posed on `frames` frames: object k at world translation
+// position(k, f), no rotation.
+std::vector<Object> posed(
+    const std::vector<int>& parents, std::size_t frames,
+    const std::function<Eigen::Vector3d(std::size_t, std::size_t)>& position) {
+  std::vector<Object> objects = hierarchy(parents);
+  for (std::size_t k = 0; k < objects.size(); ++k) {
+    objects[k].world.resize(frames);
+    for (std::size_t f = 0; f < frames; ++f) {
+      objects[k].world[f].translation = position(k, f);
+    }
+  }
+  return objects;
+}
+
+TEST(Take, DetachedJointsWithSmallSubtreesAreProps) {
+  // Hips (0) with a spine (1) and a head (2) at fixed offsets, and a ball (3) with a seam (4)
+  // thrown up from the hips: the ball's offset grows from 10 to 60 units.
+  std::vector<Object> ball =
+      posed({-1, 0, 1, 0, 3}, 20, [](std::size_t k, std::size_t f) -> Eigen::Vector3d {
+        const double t = static_cast<double>(f);
+        const Eigen::Vector3d hips(t, 100.0, 0.0);
+        const double up[] = {0.0, 20.0, 40.0, 10.0 + 2.5 * t, 12.0 + 2.5 * t};
+        return hips + Eigen::Vector3d(0.0, up[k], 0.0);
+      });
+  mark_detached_props(ball);
+  EXPECT_EQ(props(ball), (std::vector<bool>{false, false, false, true, true}));
+  // The hips carried by a root that stays put: the hips' offset grows by metres, but five
+  // objects ride on it, a skeleton, not a prop.
+  std::vector<Object> travel =
+      posed({-1, 0, 1, 2, 1, 4}, 20, [](std::size_t k, std::size_t f) -> Eigen::Vector3d {
+        const double t = static_cast<double>(f);
+        return k == 0 ? Eigen::Vector3d::Zero()
+                      : Eigen::Vector3d(40.0 * t, 90.0 + static_cast<double>(k), 0.0);
+      });
+  mark_detached_props(travel);
+  EXPECT_EQ(props(travel), std::vector<bool>(6, false));
+  // Bones that keep their length, whatever their motion, are no props.
+  std::vector<Object> bones =
+      posed({-1, 0}, 20, [](std::size_t k, std::size_t f) -> Eigen::Vector3d {
+        const double t = static_cast<double>(f);
+        return k == 0 ? Eigen::Vector3d(t, 0.0, 0.0) : Eigen::Vector3d(t, 30.0, 0.0);
+      });
+  mark_detached_props(bones);
+  EXPECT_EQ(props(bones), (std::vector<bool>{false, false}));
 }
 
 TEST(Take, ForcePlateLoadedFrames) {

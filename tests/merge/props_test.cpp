@@ -132,6 +132,40 @@ TEST(Props, AHandCarriesAnArticulatedBoxFromAnExtraRoot) {
   EXPECT_FALSE(lid_still) << "the lid opens in the hand";
 }
 
+// A ball written as a child joint of the hand, with channels of its own: held still in the
+// hand for the first second, then thrown (its offset from the hand grows). It is a prop
+// (mark_detached_props), so the hand is examined against it by default.
+TEST(Props, ABallInsideTheSkeletonsHierarchyIsAProp) {
+  std::string t =
+      "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n"
+      " CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
+      " JOINT Arm\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "  JOINT Hand\n  {\n   OFFSET 0 30 0\n   CHANNELS 3 Zrotation Yrotation Xrotation\n"
+      "   JOINT Ball\n   {\n    OFFSET 0 8 0\n"
+      "    CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n"
+      "    End Site\n    {\n     OFFSET 0 5 0\n    }\n   }\n  }\n }\n}\n"
+      "MOTION\nFrames: 240\nFrame Time: 0.0083333\n";
+  for (int f = 0; f < 240; ++f) {
+    const double a = 60.0 * f / 120.0;                    // degrees: the arm swings
+    const double rise = f < 120 ? 0.0 : 3.0 * (f - 120);  // cm: thrown up after 1 s
+    char line[256];
+    std::snprintf(line, sizeof line, "0 0 0 0 0 0 %.6f 0 0 0 0 0 0 %.6f 0 0 0 0\n", a, 8.0 + rise);
+    t += line;
+  }
+  const test::TempFile file(t, "arm_ball.bvh");
+  const Take take = load_take({file.path()}, {Unit::cm});
+  const std::size_t hand = *find_object(take, "Hand"), ball = *find_object(take, "Ball");
+  EXPECT_TRUE(take.objects[ball].prop);
+  EXPECT_FALSE(take.objects[hand].prop);
+  const Detection d = detect_constraints(take, DetectionSettings{});
+  bool held = false;
+  for (const Constraint& c : d.constraints) {
+    held |= c.object == hand && c.reference == ball && c.kind == ConstraintKind::rigid &&
+            c.start == 0 && c.end + 1 >= 120 && c.end < 125;
+  }
+  EXPECT_TRUE(held) << "the hand holds the ball for its first second";
+}
+
 TEST(Props, ManipNetMugIsHeldWheneverItMoves) {
   const std::string dir = test::shared_mocap_dir();
   if (dir.empty()) {
