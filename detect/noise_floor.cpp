@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kernel/order_statistics.hpp"
+
 namespace stillpoint {
 
 namespace {
@@ -25,9 +27,7 @@ constexpr double kJitterFactor = 2.5;
 
 // The percentile of the squared second differences: the value of rank size / 4.
 double quarter_rank(std::vector<double>& second) {
-  const auto at = second.begin() + static_cast<std::ptrdiff_t>(second.size() / 4);
-  std::nth_element(second.begin(), at, second.end());
-  return *at;
+  return nth_smallest(second, second.size() / 4);
 }
 
 }  // namespace

@@ -9,6 +9,8 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 
+#include "kernel/order_statistics.hpp"
+
 namespace stillpoint {
 namespace {
 
@@ -69,29 +71,26 @@ std::optional<double> distance_spread(const C3dFile& file, std::size_t i, std::s
   if (d.empty()) {
     return std::nullopt;
   }
-  std::vector<double> sorted = d;
-  const auto mid = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
-  std::nth_element(sorted.begin(), mid, sorted.end());
-  const double median = *mid;
+  const double middle = median(d);
   for (double& x : d) {
-    x = std::abs(x - median);
+    x = std::abs(x - middle);
   }
-  const auto at = d.begin() + static_cast<std::ptrdiff_t>((d.size() - 1) * 99 / 100);
-  std::nth_element(d.begin(), at, d.end());
-  return *at;
+  return nth_smallest(d, (d.size() - 1) * 99 / 100);
+}
+
+Eigen::Vector3d centroid(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points) {
+    c += p;
+  }
+  return c / static_cast<double>(points.size());
 }
 
 // The rigid motion (R, t) minimising sum |R l_k + t - x_k|^2 (Kabsch), over at least three
 // pairs whose local points are not on one line.
 RigidTransform kabsch(const std::vector<Eigen::Vector3d>& local,
                       const std::vector<Eigen::Vector3d>& world) {
-  Eigen::Vector3d cl = Eigen::Vector3d::Zero(), cw = Eigen::Vector3d::Zero();
-  for (std::size_t k = 0; k < local.size(); ++k) {
-    cl += local[k];
-    cw += world[k];
-  }
-  cl /= static_cast<double>(local.size());
-  cw /= static_cast<double>(local.size());
+  const Eigen::Vector3d cl = centroid(local), cw = centroid(world);
   Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
   for (std::size_t k = 0; k < local.size(); ++k) {
     h += (local[k] - cl) * (world[k] - cw).transpose();
@@ -108,11 +107,7 @@ RigidTransform kabsch(const std::vector<Eigen::Vector3d>& local,
 // Whether points span a plane: the second singular value of their spread about the centroid
 // is more than a thousandth of the first.
 bool spans_a_plane(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& p : points) {
-    c += p;
-  }
-  c /= static_cast<double>(points.size());
+  const Eigen::Vector3d c = centroid(points);
   Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
   for (const Eigen::Vector3d& p : points) {
     s += (p - c) * (p - c).transpose();
@@ -135,14 +130,12 @@ std::optional<Object> cluster_object(const C3dFile& file, const std::vector<std:
     return std::nullopt;
   }
   std::vector<Eigen::Vector3d> local;
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (const std::size_t m : members) {
     local.emplace_back(file.at(*reference, m));
-    centroid += local.back();
   }
-  centroid /= static_cast<double>(members.size());
+  const Eigen::Vector3d origin = centroid(local);
   for (Eigen::Vector3d& l : local) {
-    l -= centroid;
+    l -= origin;
   }
   if (!spans_a_plane(local)) {
     return std::nullopt;
@@ -275,9 +268,7 @@ Object axes_object(const C3dFile& file, std::size_t o, std::size_t a, std::size_
     lengths.push_back((m.rotation.transpose() * (tp[f] - to[f])).z());
   }
   // The proximal end on the third axis, at the median length.
-  const auto mid = lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2);
-  std::nth_element(lengths.begin(), mid, lengths.end());
-  obj.zone = {Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 0.0, *mid)};
+  obj.zone = {Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 0.0, median(std::move(lengths)))};
   return obj;
 }
 
@@ -293,10 +284,17 @@ std::vector<Object> c3d_objects(const C3dFile& file, std::size_t file_index,
   for (std::size_t p = file.points(); p-- > 0;) {
     by_label[file.labels[p]] = p;  // the first of repeated labels
   }
-  // Modelled segments: labels STEM + O, A, L, P, all seen sometime, at fixed distances.
+  // What the points become, in the file order of their first point: a modelled segment, or a
+  // group of markers (named, or a lone marker).
+  struct Part {
+    std::string name;
+    std::vector<std::size_t> members;  // points, in file order
+    bool named_group = false;          // a group by label (marker_group), not a lone marker
+    std::optional<Object> segment;
+  };
+  std::vector<Part> parts;
+  // Modelled segments: labels STEM + O, A, L, P forming a coordinate system.
   std::vector<char> used(file.points(), 0);
-  std::vector<std::pair<std::string, Object>> segments;  // by the point index of their origin
-  std::map<std::size_t, std::size_t> segment_at;
   for (std::size_t p = 0; p < file.points(); ++p) {
     const std::string& label = file.labels[p];
     if (label.size() < 2 || label.back() != 'O' || is_derived(label)) {
@@ -314,42 +312,46 @@ std::vector<Object> c3d_objects(const C3dFile& file, std::size_t file_index,
       continue;
     }
     used[p] = used[axis[0]] = used[axis[1]] = used[axis[2]] = 1;
-    segment_at[p] = segments.size();
-    segments.emplace_back(stem, axes_object(file, p, axis[0], axis[1], axis[2]));
+    parts.push_back({stem, {p}, false, axes_object(file, p, axis[0], axis[1], axis[2])});
   }
-  // Markers by group, in file order; markers without a group are groups of one.
-  std::vector<std::string> group_order;
-  std::map<std::string, std::vector<std::size_t>> groups;
+  // Markers by group; a marker without one is a part of its own (with any others of its label).
+  std::map<std::string, std::size_t> group_part, lone_part;
   for (std::size_t p = 0; p < file.points(); ++p) {
     const std::string& label = file.labels[p];
     if (used[p] || is_derived(label)) {
-      if (segment_at.count(p) != 0) {
-        group_order.push_back("\t" + std::to_string(segment_at[p]));  // a segment, in order
-      }
       continue;
     }
     const std::string group = marker_group(label);
-    const std::string key = group.empty() ? "\n" + label : group;
-    auto& members = groups[key];
-    if (members.empty()) {
-      group_order.push_back(key);
+    const bool named = !group.empty();
+    const auto [it, fresh] =
+        (named ? group_part : lone_part).emplace(named ? group : label, parts.size());
+    if (fresh) {
+      parts.push_back({named ? group : label, {}, named, std::nullopt});
     }
-    members.push_back(p);
+    parts[it->second].members.push_back(p);
   }
+  // Parts in the file order of their first point.
+  std::vector<std::size_t> order(parts.size());
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    order[k] = k;
+  }
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return parts[a].members.front() < parts[b].members.front();
+  });
   std::vector<Object> out;
   const auto add = [&](Object o, const std::string& name) {
     o.name = name;
     o.file = file_index;
     out.push_back(std::move(o));
   };
-  for (const std::string& key : group_order) {
-    if (key[0] == '\t') {
-      auto& [stem, segment] = segments[std::stoul(key.substr(1))];
-      add(std::move(segment), stem);
+  for (const std::size_t k : order) {
+    Part& part = parts[k];
+    if (part.segment) {
+      add(std::move(*part.segment), part.name);
       continue;
     }
-    const std::vector<std::size_t>& members = groups[key];
-    bool rigid = key[0] != '\n' && members.size() >= 3;
+    const std::vector<std::size_t>& members = part.members;
+    bool rigid = part.named_group && members.size() >= 3;
     for (std::size_t a = 0; rigid && a < members.size(); ++a) {
       for (std::size_t b = a + 1; rigid && b < members.size(); ++b) {
         const std::optional<double> s = distance_spread(file, members[a], members[b]);
@@ -358,7 +360,7 @@ std::vector<Object> c3d_objects(const C3dFile& file, std::size_t file_index,
     }
     if (rigid) {
       if (std::optional<Object> o = cluster_object(file, members)) {
-        add(std::move(*o), key);
+        add(std::move(*o), part.name);
         continue;
       }
     }

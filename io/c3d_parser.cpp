@@ -19,6 +19,22 @@ constexpr std::size_t kBlock = 512;
 
 enum class Processor { intel, dec, mips };
 
+// Where a file's frames are and how their words are written: floating-point (scale < 0,
+// positions in the file's units) or integers (times the scale); per frame, for each point x,
+// y, z and a residual word, then the frame's analog words.
+struct DataLayout {
+  std::size_t start = 0;  // byte offset of the first frame
+  bool real = true;
+  double scale = 1.0;
+  std::size_t word = 4;  // bytes per word
+  std::size_t points = 0;
+  std::size_t analog_words = 0;
+
+  std::size_t frame_bytes() const { return (4 * points + analog_words) * word; }
+  std::size_t frame_at(std::size_t f) const { return start + f * frame_bytes(); }
+  std::size_t analog_at(std::size_t f) const { return frame_at(f) + 4 * points * word; }
+};
+
 // One parameter as stored: its type (-1 char, 1 byte, 2 int16, 4 float), dimensions and
 // the offset and size of its data in the file.
 struct Parameter {
@@ -94,11 +110,9 @@ class Reader {
       out.units = "mm";
     }
     const std::string screen = trimmed(text("POINT", "Y_SCREEN").value_or(""));
-    if (screen.size() == 2 && (screen[0] == '+' || screen[0] == '-') &&
-        (std::toupper(static_cast<unsigned char>(screen[1])) >= 'X' &&
-         std::toupper(static_cast<unsigned char>(screen[1])) <= 'Z')) {
-      out.up[static_cast<std::size_t>(std::toupper(static_cast<unsigned char>(screen[1])) - 'X')] =
-          screen[0] == '+' ? 1.0 : -1.0;
+    const int axis = screen.size() == 2 ? std::toupper(static_cast<unsigned char>(screen[1])) : 0;
+    if (axis >= 'X' && axis <= 'Z' && (screen[0] == '+' || screen[0] == '-')) {
+      out.up[static_cast<std::size_t>(axis - 'X')] = screen[0] == '+' ? 1.0 : -1.0;
     }
     out.labels = labels(points);
     for (const char* group :
@@ -107,8 +121,15 @@ class Reader {
         out.derived.push_back(l);
       }
     }
-    read_points(out, (data_start - 1) * kBlock, analog_words, scale);
-    read_plates(out, (data_start - 1) * kBlock, points, analog_words, scale);
+    DataLayout data;
+    data.start = (data_start - 1) * kBlock;
+    data.real = scale < 0.0;
+    data.scale = scale;
+    data.word = data.real ? 4 : 2;
+    data.points = points;
+    data.analog_words = analog_words;
+    read_points(out, data);
+    read_plates(out, data);
     return out;
   }
 
@@ -234,18 +255,15 @@ class Reader {
     return std::nullopt;
   }
 
+  // A scalar parameter (the first value of an int16 or float array).
   std::optional<double> real(const std::string& group, const std::string& name) const {
-    const Parameter* p = find(group, name);
-    if (p == nullptr || p->bytes == 0) {
-      return std::nullopt;
-    }
-    if (p->type == 4) {
-      return f32(p->data);
-    }
-    if (p->type == 2) {
-      return static_cast<double>(i16(p->data));
-    }
-    return std::nullopt;
+    const std::vector<double> v = values(group, name);
+    return v.empty() ? std::nullopt : std::optional<double>(v.front());
+  }
+
+  // One word of point or analog data, as a number.
+  double word(const DataLayout& data, std::size_t at) const {
+    return data.real ? f32(at) : static_cast<double>(i16(at));
   }
 
   std::optional<std::string> text(const std::string& group, const std::string& name) const {
@@ -301,32 +319,27 @@ class Reader {
     return all;
   }
 
-  // Per frame: for each point x, y, z and a residual word (negative: invalid), then the
-  // frame's analog words. Integer data (scale > 0) is multiplied by the scale; floating-point
-  // data (scale < 0) is in the file's units already.
-  void read_points(C3dFile& out, std::size_t at, std::size_t analog_words, double scale) const {
-    const bool real_data = scale < 0.0;
-    const std::size_t word = real_data ? 4 : 2;
-    const std::size_t points = out.points();
-    const std::size_t per_frame = (4 * points + analog_words) * word;
-    const std::size_t available = at < b_.size() ? b_.size() - at : 0;
+  // The points of every frame (a negative residual word: not seen on that frame).
+  void read_points(C3dFile& out, const DataLayout& data) const {
+    const std::size_t points = data.points;
+    const std::size_t per_frame = data.frame_bytes();
+    const std::size_t available = data.start < b_.size() ? b_.size() - data.start : 0;
     if (per_frame > 0 && out.frames > available / per_frame) {
-      fail(at, std::to_string(out.frames) + " frames of " + std::to_string(per_frame) +
-                   " bytes of point and analog data, found " + std::to_string(available) +
-                   " bytes");
+      fail(data.start, std::to_string(out.frames) + " frames of " + std::to_string(per_frame) +
+                           " bytes of point and analog data, found " + std::to_string(available) +
+                           " bytes");
     }
     out.positions.assign(3 * out.frames * points, 0.0);
     const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double scale = data.real ? 1.0 : data.scale;
     for (std::size_t f = 0; f < out.frames; ++f) {
-      const std::size_t frame_at = at + f * per_frame;
       for (std::size_t p = 0; p < points; ++p) {
-        const std::size_t q = frame_at + 4 * p * word;
+        const std::size_t q = data.frame_at(f) + 4 * p * data.word;
         double* xyz = out.positions.data() + 3 * (f * points + p);
-        double residual = 0.0;
         for (std::size_t k = 0; k < 3; ++k) {
-          xyz[k] = real_data ? f32(q + k * word) : i16(q + k * word) * scale;
+          xyz[k] = word(data, q + k * data.word) * scale;
         }
-        residual = real_data ? f32(q + 3 * word) : i16(q + 3 * word);
+        const double residual = word(data, q + 3 * data.word);
         if (residual < 0.0 || !std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) ||
             !std::isfinite(xyz[2])) {
           xyz[0] = xyz[1] = xyz[2] = nan;
@@ -350,15 +363,15 @@ class Reader {
     return out;
   }
 
-  // The vertical load of each force plate (C3dFile::plate_loads). The analog words of a frame
-  // follow its points: for each of its samples, one word per channel.
-  void read_plates(C3dFile& out, std::size_t at, std::size_t points, std::size_t analog_words,
-                   double scale) const {
+  // The vertical load of each force plate (C3dFile::plate_loads). A frame's analog words
+  // are, for each of its samples, one word per channel. read_points has checked the frames
+  // lie in the file.
+  void read_plates(C3dFile& out, const DataLayout& data) const {
     const std::size_t channels = integer("ANALOG", "USED").value_or(0);
-    if (channels == 0 || analog_words == 0 || analog_words % channels != 0) {
+    if (channels == 0 || data.analog_words == 0 || data.analog_words % channels != 0) {
       return;
     }
-    const std::size_t samples = analog_words / channels;
+    const std::size_t samples = data.analog_words / channels;
     const std::vector<double> kinds = values("FORCE_PLATFORM", "TYPE");
     const std::vector<double> table = values("FORCE_PLATFORM", "CHANNEL");
     const Parameter* channel_param = find("FORCE_PLATFORM", "CHANNEL");
@@ -367,9 +380,6 @@ class Reader {
     const std::vector<double> offsets = values("ANALOG", "OFFSET");
     const std::vector<double> scales = values("ANALOG", "SCALE");
     const double general = real("ANALOG", "GEN_SCALE").value_or(1.0);
-    const bool real_data = scale < 0.0;
-    const std::size_t word = real_data ? 4 : 2;
-    const std::size_t per_frame = (4 * points + analog_words) * word;
     for (std::size_t plate = 0; plate < kinds.size(); ++plate) {
       // The plate's vertical channels, 0-based: Fz for types 1 and 2, fz1..fz4 for type 3.
       std::vector<std::size_t> vertical;
@@ -390,13 +400,11 @@ class Reader {
       }
       std::vector<double> load(out.frames, 0.0);
       for (std::size_t f = 0; f < out.frames; ++f) {
-        const std::size_t first = at + f * per_frame + 4 * points * word;
         double sum = 0.0;
         for (std::size_t s = 0; s < samples; ++s) {
           double fz = 0.0;
           for (const std::size_t c : vertical) {
-            const std::size_t q = first + (s * channels + c) * word;
-            const double raw = real_data ? f32(q) : static_cast<double>(i16(q));
+            const double raw = word(data, data.analog_at(f) + (s * channels + c) * data.word);
             const double offset = c < offsets.size() ? offsets[c] : 0.0;
             const double channel_scale = c < scales.size() ? scales[c] : 1.0;
             fz += (raw - offset) * general * channel_scale;

@@ -13,6 +13,7 @@
 #include "io/input_error.hpp"
 #include "io/report_summary.hpp"
 #include "kernel/ascii.hpp"
+#include "kernel/order_statistics.hpp"
 
 namespace stillpoint {
 namespace {
@@ -227,8 +228,7 @@ ContactLabels heuristic_contacts(const Take& take, const std::string& heuristic)
       }
     }
     if (!h.empty()) {
-      std::nth_element(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(h.size() / 2), h.end());
-      floor = std::min(floor, h[h.size() / 2]);
+      floor = std::min(floor, nth_smallest(h, h.size() / 2));
     }
   }
   if (!std::isfinite(floor)) {

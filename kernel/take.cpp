@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "kernel/order_statistics.hpp"
+
 namespace stillpoint {
 
 double fps_from_frame_time(double frame_time) {
@@ -68,13 +70,11 @@ void mark_detached_props(std::vector<Object>& objects) {
       offset[f] = parent[f].rotation.transpose() * (o.world[f].translation - parent[f].translation);
       length[f] = offset[f].norm();
     }
-    const auto mid = length.begin() + static_cast<std::ptrdiff_t>(length.size() / 2);
-    std::nth_element(length.begin(), mid, length.end());
     double change = 0.0;
     for (const Eigen::Vector3d& v : offset) {
       change = std::max(change, (v - offset.front()).norm());
     }
-    detached[i] = change > kDetachedOffsetChange * *mid && change > 0.0;
+    detached[i] = change > kDetachedOffsetChange * nth_smallest(length, length.size() / 2);
   }
   for (std::size_t i = 0; i < n; ++i) {
     // A detached object's subtree: every object with a detached ancestor (or itself).

@@ -1,5 +1,6 @@
 #include "kernel/unit_guess.hpp"
 #include "kernel/ascii.hpp"
+#include "kernel/order_statistics.hpp"
 
 #include <algorithm>
 #include <array>
@@ -71,8 +72,7 @@ UnitGuess guess_unit(const Take& take) {
     }
     sizes.push_back((hi - lo).maxCoeff());
   }
-  std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
-  const double size = sizes[sizes.size() / 2];
+  const double size = nth_smallest(sizes, sizes.size() / 2);
   if (!(size > 0.0) || !std::isfinite(size)) {
     return {Unit::m, "the skeleton has no extent; assuming metres"};
   }

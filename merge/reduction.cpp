@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "kernel/exact_predicates.hpp"
+#include "kernel/order_statistics.hpp"
 #include "merge/interval_fit.hpp"
 #include "merge/temporal_graph.hpp"
 
@@ -69,12 +70,6 @@ std::vector<Window> sweep(const IntervalFit& fit, ConstraintKind kind, std::size
     s = lo;
   }
   return out;
-}
-
-double median(std::vector<double> v) {
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
 }
 
 // Trims the ends of window w whose deviation from the refitted geometry exceeds the
