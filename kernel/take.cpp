@@ -76,14 +76,10 @@ void mark_detached_props(std::vector<Object>& objects) {
     }
     detached[i] = change > kDetachedOffsetChange * nth_smallest(length, length.size() / 2);
   }
+  // A detached object's subtree (parents come before their children).
   for (std::size_t i = 0; i < n; ++i) {
-    // A detached object's subtree: every object with a detached ancestor (or itself).
-    for (std::optional<std::size_t> k = i; k; k = objects[*k].parent) {
-      if (detached[*k]) {
-        objects[i].prop = true;
-        break;
-      }
-    }
+    detached[i] = detached[i] || (objects[i].parent && detached[*objects[i].parent]);
+    objects[i].prop = objects[i].prop || detached[i];
   }
 }
 
