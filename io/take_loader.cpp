@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "io/bvh_file.hpp"
 #include "io/bvh_kinematics.hpp"
@@ -64,7 +65,7 @@ Take load_take(const std::vector<std::string>& paths, const LoadOptions& options
       per_file.push_back(std::move(gltf.objects));
       any_gltf = true;
     } else if (ext == ".c3d") {
-      const C3dFile c3d = read_c3d(path);
+      C3dFile c3d = read_c3d(path);
       const std::optional<Unit> unit = options.unit ? options.unit : parse_unit(c3d.units);
       if (!unit) {
         throw InputError(path, 0,
@@ -88,7 +89,7 @@ Take load_take(const std::vector<std::string>& paths, const LoadOptions& options
       }
       from_c3d[f] = 1;
       for (std::size_t k = 0; k < c3d.plate_loads.size(); ++k) {
-        take.force_plates.push_back({f, c3d.plate_numbers[k], c3d.plate_loads[k]});
+        take.force_plates.push_back({f, c3d.plate_numbers[k], std::move(c3d.plate_loads[k])});
       }
       if (f == 0) {
         take.file_first_frame = c3d.first_frame;
