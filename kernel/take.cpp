@@ -64,15 +64,32 @@ void mark_detached_props(std::vector<Object>& objects) {
     if (parent.size() != o.world.size()) {
       continue;
     }
-    std::vector<Eigen::Vector3d> offset(o.world.size());
+    // One pass for the largest change and the range of lengths; the median is taken only
+    // when they do not decide (median within [shortest, longest]): joints without
+    // translation channels of their own keep their offset to rounding.
+    const auto offset = [&](std::size_t f) -> Eigen::Vector3d {
+      return parent[f].rotation.transpose() * (o.world[f].translation - parent[f].translation);
+    };
+    const Eigen::Vector3d first = offset(0);
+    double change = 0.0;
+    double shortest = INFINITY;
+    double longest = 0.0;
+    for (std::size_t f = 0; f < o.world.size(); ++f) {
+      const Eigen::Vector3d v = offset(f);
+      change = std::max(change, (v - first).norm());
+      shortest = std::min(shortest, v.norm());
+      longest = std::max(longest, v.norm());
+    }
+    if (change <= kDetachedOffsetChange * shortest) {
+      continue;
+    }
+    if (change > kDetachedOffsetChange * longest) {
+      detached[i] = 1;
+      continue;
+    }
     std::vector<double> length(o.world.size());
     for (std::size_t f = 0; f < o.world.size(); ++f) {
-      offset[f] = parent[f].rotation.transpose() * (o.world[f].translation - parent[f].translation);
-      length[f] = offset[f].norm();
-    }
-    double change = 0.0;
-    for (const Eigen::Vector3d& v : offset) {
-      change = std::max(change, (v - offset.front()).norm());
+      length[f] = offset(f).norm();
     }
     detached[i] = change > kDetachedOffsetChange * nth_smallest(length, length.size() / 2);
   }
