@@ -76,6 +76,9 @@ std::vector<Object> bvh_objects(const BvhFile& file, std::size_t file_index, std
     o.parent = joint.parent;
     o.file = file_index;
     o.world.resize(file.frames);
+    o.fixed_offset = std::none_of(joint.channels.begin(), joint.channels.end(), [](BvhChannel c) {
+      return c == BvhChannel::Xposition || c == BvhChannel::Yposition || c == BvhChannel::Zposition;
+    });
     for (const Eigen::Vector3d& e : joint.end_sites) {
       o.zone.push_back(e);
     }

@@ -57,7 +57,7 @@ void mark_detached_props(std::vector<Object>& objects) {
   std::vector<char> detached(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const Object& o = objects[i];
-    if (!o.parent || subtree[i] > kMaxPropParts || o.world.empty()) {
+    if (!o.parent || o.fixed_offset || subtree[i] > kMaxPropParts || o.world.empty()) {
       continue;
     }
     const std::vector<RigidTransform>& parent = objects[*o.parent].world;
@@ -65,8 +65,7 @@ void mark_detached_props(std::vector<Object>& objects) {
       continue;
     }
     // One pass for the largest change and the range of lengths; the median is taken only
-    // when they do not decide (median within [shortest, longest]): joints without
-    // translation channels of their own keep their offset to rounding.
+    // when they do not decide (it lies within [shortest, longest]).
     const auto offset = [&](std::size_t f) -> Eigen::Vector3d {
       return parent[f].rotation.transpose() * (o.world[f].translation - parent[f].translation);
     };

@@ -28,6 +28,9 @@ struct Object {
   bool prop = false;
   // World pose W_O(i) for every frame i: object (joint) coordinates to world, file units.
   std::vector<RigidTransform> world;
+  // Its translation from its parent is the same on every frame by construction (a BVH joint
+  // without position channels), so it is never detached (mark_detached_props).
+  bool fixed_offset = false;
   // Zone of interest, in object coordinates and file units: the joint origin (first point),
   // then the rest positions of its child joints and End Sites. It spans the segment from the
   // joint to its children; detection inflates it by a radius. A single point when the
@@ -95,7 +98,8 @@ constexpr double kDetachedOffsetChange = 0.2;
 // child object that is detached from its parent (kDetachedOffsetChange, measured on the world
 // poses): a prop written inside a skeleton's hierarchy, such as a ball under the hips with
 // channels of its own. A detached joint with a larger subtree carries a skeleton (the hips
-// under a ground-level root that stays put) and is left alone.
+// under a ground-level root that stays put) and is left alone. Objects with fixed_offset are
+// not measured.
 void mark_detached_props(std::vector<Object>& objects);
 
 // Index of the object called `name`, or nullopt.

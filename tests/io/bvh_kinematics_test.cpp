@@ -52,6 +52,9 @@ TEST(BvhKinematics, WorldPosesZonesAndProps) {
   ASSERT_EQ(objects.size(), 2u);
   EXPECT_EQ(objects[0].file, 3u);
   EXPECT_FALSE(objects[0].prop);
+  // The root has position channels; the knee's offset is its OFFSET on every frame.
+  EXPECT_FALSE(objects[0].fixed_offset);
+  EXPECT_TRUE(objects[1].fixed_offset);
   // Frame 1: root at (1, 20, 0), no root rotation; knee rotated 20 degrees about Z.
   EXPECT_LT((objects[1].world[1].translation - Eigen::Vector3d(1, 10, 0)).norm(), 1e-12);
   const Eigen::Vector3d foot = objects[1].world[1].apply(objects[1].zone.back());

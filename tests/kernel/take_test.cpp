@@ -123,6 +123,13 @@ TEST(Take, DetachedJointsWithSmallSubtreesAreProps) {
       });
   mark_detached_props(bones);
   EXPECT_EQ(props(bones), (std::vector<bool>{false, false}));
+  // An object whose offset is fixed by construction is not measured.
+  ball[3].fixed_offset = true;
+  for (Object& o : ball) {
+    o.prop = false;
+  }
+  mark_detached_props(ball);
+  EXPECT_EQ(props(ball), std::vector<bool>(5, false));
 }
 
 TEST(Take, ForcePlateLoadedFrames) {
