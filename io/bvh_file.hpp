@@ -12,6 +12,8 @@
 
 #include <Eigen/Core>
 
+#include "kernel/uninitialized_allocator.hpp"
+
 namespace stillpoint {
 
 enum class BvhChannel { Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation };
@@ -31,8 +33,9 @@ struct BvhFile {
   std::vector<BvhJoint> joints;   // depth-first, in file order; every ROOT starts a tree
   std::size_t channel_count = 0;  // values per frame
   std::size_t frames = 0;
-  double frame_time = 0.0;     // seconds, > 0
-  std::vector<double> values;  // frames x channel_count, row-major; rotations in degrees
+  double frame_time = 0.0;  // seconds, > 0
+  // frames x channel_count, row-major; rotations in degrees. Filled in parallel slices.
+  std::vector<double, UninitializedAllocator<double>> values;
 
   const double* frame(std::size_t i) const { return values.data() + i * channel_count; }
 };

@@ -3,6 +3,7 @@
 // channel_count numbers. body: OFFSET x y z, CHANNELS n names, JOINT name { body },
 // End Site { OFFSET x y z }, in any order, OFFSET required.
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -374,57 +375,62 @@ class Parser {
   }
 
   // The motion data in slices of whole lines, several per thread (a thread that starts late
-  // takes fewer), when it is large and regular (every line one frame, or blank). Returns
-  // false, having changed nothing, for anything else, and parse_values then reads it serially
-  // and reports the first error precisely.
+  // takes fewer), each parsed straight into its place in file.values, when it is large and
+  // regular: one frame per line, no blank lines between. Returns false for anything else, and
+  // parse_values then reads it serially and reports the first error precisely.
   bool parse_values_in_parallel(BvhFile& file) {
     constexpr std::size_t kMinBytes = std::size_t{1} << 20;  // below, threads cost more
     constexpr std::size_t kSlicesPerThread = 4;
-    const std::size_t bytes = static_cast<std::size_t>(end_ - p_);
+    const char* first = p_;
+    const char* last = end_;
+    while (first != last && is_space(*first)) {
+      ++first;
+    }
+    while (last != first && is_space(last[-1])) {
+      --last;
+    }
+    const std::size_t bytes = static_cast<std::size_t>(last - first);
     const std::size_t threads = thread_count(threads_, bytes, kMinBytes);
-    if (threads < 2) {
-      return false;
+    const std::size_t c = file.channel_count;
+    if (threads < 2 || file.frames > frames_that_fit(bytes, c)) {
+      return false;  // too small for threads, or cannot hold 'Frames:' (parse_values says so)
     }
     const std::size_t slices = kSlicesPerThread * threads;
-    std::vector<const char*> cuts{p_};
+    std::vector<const char*> cuts{first};
     for (std::size_t k = 1; k < slices; ++k) {
-      const char* m = p_ + bytes / slices * k;
-      m = std::max(m, cuts.back());
-      const void* nl = std::memchr(m, '\n', static_cast<std::size_t>(end_ - m));
-      cuts.push_back(nl ? static_cast<const char*>(nl) + 1 : end_);
+      const char* m = std::max(first + bytes / slices * k, cuts.back());
+      const void* nl = std::memchr(m, '\n', static_cast<std::size_t>(last - m));
+      cuts.push_back(nl ? static_cast<const char*>(nl) + 1 : last);
     }
-    cuts.push_back(end_);
-    const std::size_t c = file.channel_count;
-    if (file.frames > frames_that_fit(bytes, c)) {
-      return false;  // cannot hold 'Frames:'; parse_values says so
-    }
-    // Reserved here, on the calling thread (whose heap is in huge pages, see
-    // cli/process_memory.hpp): the slices only fill them.
-    std::vector<std::vector<double>> parts(slices);
-    parts[0].reserve(file.frames * c);
-    for (std::size_t k = 1; k < slices; ++k) {
-      const auto n = static_cast<std::size_t>(cuts[k + 1] - cuts[k]);
-      parts[k].reserve(std::min(file.frames, frames_that_fit(n, c)) * c);
-    }
-    std::vector<char> ok(slices, 0);
-    parallel_for(slices, threads, [&](std::size_t k) {
-      std::size_t line = 0, last_line = 0;  // not needed: errors are parse_values' to report
-      ok[k] = scan_values(cuts[k], cuts[k + 1], c, file.frames, parts[k], line, last_line,
-                          [](Defect, std::size_t, std::string_view, std::errc) { return false; });
-    });
-    std::size_t total = 0;
+    cuts.push_back(last);
+    // Frames before each slice, one per line; the last line has no newline.
+    std::vector<std::size_t> before{0};
     for (std::size_t k = 0; k < slices; ++k) {
-      if (!ok[k]) {
-        return false;
-      }
-      total += parts[k].size();
+      const std::size_t lines = static_cast<std::size_t>(std::count(cuts[k], cuts[k + 1], '\n')) +
+                                (cuts[k] != last && cuts[k + 1] == last ? 1 : 0);
+      before.push_back(before.back() + lines);
     }
-    if (total != file.frames * c) {
+    if (before.back() != file.frames) {
       return false;
     }
-    file.values = std::move(parts[0]);
-    for (std::size_t k = 1; k < slices; ++k) {
-      file.values.insert(file.values.end(), parts[k].begin(), parts[k].end());
+    file.values.resize(file.frames * c);  // not written here: each slice fills its own
+    std::vector<char> ok(slices, 0);
+    parallel_for(slices, threads, [&](std::size_t k) {
+      struct Cursor {
+        double* p;
+        void push_back(double v) { *p++ = v; }
+      };
+      double* const begin = file.values.data() + before[k] * c;
+      Cursor out{begin};
+      const std::size_t frames = before[k + 1] - before[k];
+      std::size_t line = 0, last_line = 0;  // not needed: errors are parse_values' to report
+      ok[k] = scan_values(cuts[k], cuts[k + 1], c, frames, out, line, last_line,
+                          [](Defect, std::size_t, std::string_view, std::errc) { return false; }) &&
+              out.p == begin + frames * c;  // a blank line leaves the slice short
+    });
+    if (std::find(ok.begin(), ok.end(), 0) != ok.end()) {
+      file.values.clear();
+      return false;
     }
     p_ = end_;
     return true;
@@ -444,10 +450,9 @@ class Parser {
   // On a defect returns fail(defect, k, token, ec): k the values read on the line, token the
   // text of a bad number and ec its from_chars error. parse_values throws there, a slice gives
   // up (and parse_values then reports the defect).
-  template <class Fail>
+  template <class Out, class Fail>
   static bool scan_values(const char* p, const char* end, std::size_t c, std::size_t max_frames,
-                          std::vector<double>& out, std::size_t& line, std::size_t& last_line,
-                          const Fail& fail) {
+                          Out& out, std::size_t& line, std::size_t& last_line, const Fail& fail) {
     std::size_t frames = 0;
     for (;;) {
       while (p != end && is_blank(*p)) {

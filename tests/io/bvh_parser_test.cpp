@@ -227,8 +227,16 @@ TEST(BvhParser, SlicedReadingGivesTheSameValuesAndErrors) {
   const std::string good = big_bvh(frames, frames, "");
   ASSERT_GT(good.size(), std::size_t{2} << 20);
   const BvhFile one = parse_bvh(good, "big.bvh", 1);
-  for (std::size_t threads : {2, 3, 8}) {
-    EXPECT_EQ(parse_bvh(good, "big.bvh", threads).values, one.values) << threads;
+  // Line ends, a missing last newline and trailing blank lines do not change the values.
+  std::string crlf;
+  for (char ch : good) {
+    crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
+  }
+  for (const std::string& text :
+       {good, good.substr(0, good.size() - 1), good + "\n \n\t\n", crlf}) {
+    for (std::size_t threads : {2, 3, 8}) {
+      EXPECT_EQ(parse_bvh(text, "big.bvh", threads).values, one.values) << threads;
+    }
   }
   // Blank lines are allowed anywhere; a short line, a bad number or an extra frame is the
   // same error, on the same line, whatever the thread count.
