@@ -21,31 +21,25 @@ inline const char* read_plain_decimal(const char* p, const char* end, double& v)
   const bool negative = p != end && *p == '-';
   const char* q = negative ? p + 1 : p;
   std::uint64_t m = 0;
-  int digits = 0;  // significant digits read into m (leading zeros are not counted)
-  const auto take_digits = [&]() {
-    const char* first = q;
-    for (; q != end && *q >= '0' && *q <= '9'; ++q) {
-      if (m != 0 || *q != '0') {
-        if (++digits > 19) {
-          return -1;  // may overflow 64 bits: not for the fast path
-        }
-      }
-      m = 10 * m + static_cast<std::uint64_t>(*q - '0');
-    }
-    return static_cast<int>(q - first);
-  };
-  if (take_digits() <= 0) {
-    return nullptr;
+  const char* const first = q;
+  for (; q != end && static_cast<unsigned char>(*q - '0') < 10; ++q) {
+    m = 10 * m + static_cast<std::uint64_t>(*q - '0');
   }
+  const auto whole = q - first;
   int fraction = 0;
   if (q != end && *q == '.') {
-    ++q;
-    fraction = take_digits();
-    if (fraction <= 0 || fraction > 22) {
+    const char* const point = ++q;
+    for (; q != end && static_cast<unsigned char>(*q - '0') < 10; ++q) {
+      m = 10 * m + static_cast<std::uint64_t>(*q - '0');
+    }
+    fraction = static_cast<int>(q - point);
+    if (fraction == 0) {
       return nullptr;
     }
   }
-  if (m > kMaxExact) {
+  // At most 19 digits, leading zeros included, cannot overflow 64 bits; longer is left to
+  // std::from_chars.
+  if (whole == 0 || whole + fraction > 19 || fraction > 22 || m > kMaxExact) {
     return nullptr;
   }
   if (q != end &&
