@@ -27,19 +27,17 @@ IntervalFit::IntervalFit(const std::vector<RigidTransform>& poses, const Zone& z
                          double drift_tolerance, double floor, double creep)
     : poses_(poses), zone_(zone), drift_(drift_tolerance), floor_(floor), creep_(creep) {
   origin_ = poses.empty() ? Eigen::Vector3d::Zero() : poses.front().translation;
-  sum_r_.assign(poses.size() + 1, Eigen::Matrix3d::Zero());
-  sum_t_.assign(poses.size() + 1, Eigen::Vector3d::Zero());
-  sum_rt_.assign(poses.size() + 1, Eigen::Vector3d::Zero());
-  sum_jr_.assign(poses.size() + 1, Eigen::Matrix3d::Zero());
-  sum_jt_.assign(poses.size() + 1, Eigen::Vector3d::Zero());
+  sum_r_.reserve(poses.size() + 1);
+  sum_t_.reserve(poses.size() + 1);
+  sum_rt_.reserve(poses.size() + 1);
+  sum_r_.push_back(Eigen::Matrix3d::Zero());
+  sum_t_.push_back(Eigen::Vector3d::Zero());
+  sum_rt_.push_back(Eigen::Vector3d::Zero());
   for (std::size_t j = 0; j < poses.size(); ++j) {
     const Eigen::Vector3d t = poses[j].translation - origin_;
-    const double jd = static_cast<double>(j);
-    sum_r_[j + 1] = sum_r_[j] + poses[j].rotation;
-    sum_t_[j + 1] = sum_t_[j] + t;
-    sum_rt_[j + 1] = sum_rt_[j] + poses[j].rotation.transpose() * t;
-    sum_jr_[j + 1] = sum_jr_[j] + jd * poses[j].rotation;
-    sum_jt_[j + 1] = sum_jt_[j] + jd * t;
+    sum_r_.push_back(sum_r_[j] + poses[j].rotation);
+    sum_t_.push_back(sum_t_[j] + t);
+    sum_rt_.push_back(sum_rt_[j] + poses[j].rotation.transpose() * t);
   }
 }
 
@@ -211,12 +209,14 @@ bool IntervalFit::steady(const Candidate& c) const {
   const double n = static_cast<double>(e - s + 1);
   const double mean_j = 0.5 * static_cast<double>(s + e);
   const double spread = n * (n * n - 1.0) / 12.0;  // sum of (j - mean_j)^2
-  const Eigen::Matrix3d r = sum_r_[e + 1] - sum_r_[s], jr = sum_jr_[e + 1] - sum_jr_[s];
-  const Eigen::Vector3d t = sum_t_[e + 1] - sum_t_[s], jt = sum_jt_[e + 1] - sum_jt_[s];
-  for (const Eigen::Vector3d& w : c.witnesses) {
-    // Least-squares slope of the witness's position against the frame index.
-    const Eigen::Vector3d slope = ((jr * w + jt) - mean_j * (r * w + t)) / spread;
-    if (!within_distance(slope, Eigen::Vector3d::Zero(), creep_)) {
+  for (std::size_t k = 0; k < c.witnesses.size(); ++k) {
+    // Least-squares slope of the witness's position against the frame index: the sum of
+    // (j - mean_j) (x_j - mean) over the sum of (j - mean_j)^2. Once per final candidate.
+    Eigen::Vector3d slope = Eigen::Vector3d::Zero();
+    for (std::size_t j = s; j <= e; ++j) {
+      slope += (static_cast<double>(j) - mean_j) * (poses_[j].apply(c.witnesses[k]) - c.means[k]);
+    }
+    if (!within_distance(slope / spread, Eigen::Vector3d::Zero(), creep_)) {
       return false;
     }
   }

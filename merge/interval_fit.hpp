@@ -112,8 +112,6 @@ class IntervalFit {
   std::vector<Eigen::Matrix3d> sum_r_;
   std::vector<Eigen::Vector3d> sum_t_;
   std::vector<Eigen::Vector3d> sum_rt_;
-  std::vector<Eigen::Matrix3d> sum_jr_;  // sum of j R_j
-  std::vector<Eigen::Vector3d> sum_jt_;  // sum of j (t_j - origin_)
   // Geometry by interval: the sweeps, the tolerances and the refinement ask for the same
   // intervals again.
   mutable IntervalCache<Geometry> geometry_cache_;
