@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/report_summary.hpp"
+#include "io/text_format.hpp"
 
 namespace stillpoint {
 namespace {
@@ -133,6 +134,8 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
 
   // Constraints grouped by reference, then object, in report order.
   std::string group;
+  std::string row;
+  std::string direction;
   for (const Constraint& c : constraints) {
     const std::string g = take.objects[c.object].name + " against " + reference_name(take, c);
     if (g != group) {
@@ -145,18 +148,38 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
       out << "  kind      frames        seconds          point                        "
              "direction           drift\n";
     }
-    const double fs = static_cast<double>(c.start) / take.fps;
-    const double fe = static_cast<double>(c.end) / take.fps;
-    char dir[64] = "";
-    if (c.kind == ConstraintKind::line) {
-      std::snprintf(dir, sizeof dir, "%5.2f %5.2f %5.2f", c.direction.x(), c.direction.y(),
-                    c.direction.z());
+    // "  %-5s %6zu-%-6zu %7.3f-%-7.3f %8.3f %8.3f %8.3f   %-17s %8.4g\n", with the
+    // direction "%5.2f %5.2f %5.2f" for lines (io/text_format.hpp).
+    constexpr auto fixed = std::chars_format::fixed;
+    row.assign("  ");
+    append_padded(row, kind_name(c.kind), 5, Align::left);
+    row += ' ';
+    append_size(row, c.start, 6);
+    row += '-';
+    append_size(row, c.end, 6, Align::left);
+    row += ' ';
+    append_double(row, static_cast<double>(c.start) / take.fps, fixed, 3, 7);
+    row += '-';
+    append_double(row, static_cast<double>(c.end) / take.fps, fixed, 3, 7, Align::left);
+    for (int k = 0; k < 3; ++k) {
+      row += ' ';
+      append_double(row, c.point[k], fixed, 3, 8);
     }
-    std::snprintf(line, sizeof line,
-                  "  %-5s %6zu-%-6zu %7.3f-%-7.3f %8.3f %8.3f %8.3f   %-17s %8.4g\n",
-                  std::string(kind_name(c.kind)).c_str(), c.start, c.end, fs, fe, c.point.x(),
-                  c.point.y(), c.point.z(), dir, c.max_drift);
-    out << line;
+    row += "   ";
+    direction.clear();
+    if (c.kind == ConstraintKind::line) {
+      for (int k = 0; k < 3; ++k) {
+        if (k > 0) {
+          direction += ' ';
+        }
+        append_double(direction, c.direction[k], fixed, 2, 5);
+      }
+    }
+    append_padded(row, direction, 17, Align::left);
+    row += ' ';
+    append_double(row, c.max_drift, std::chars_format::general, 4, 8);
+    row += '\n';
+    out << row;
   }
 
   const ReportSummary s = summarize(take, constraints);
