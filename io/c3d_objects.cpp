@@ -379,6 +379,10 @@ std::vector<Object> c3d_objects(const C3dFile& file, std::size_t file_index,
       add(std::move(o), file.labels[m]);
     }
   }
+  // Markers and their clusters are no hierarchy: the clusters are the props.
+  for (Object& o : out) {
+    o.prop_from_file = true;
+  }
   return out;
 }
 

@@ -303,6 +303,31 @@ GltfTake read_gltf_assimp(const std::string& path) {
       }
     }
   }
+  // A file with skins says which objects are the body: the bones and the nodes that carry
+  // or ride on them. Every other object, an animated node with no bone above or below it,
+  // is a prop, however many parts it has (a cabinet and its drawers). Without skins the
+  // hierarchies' sizes decide (mark_props).
+  const std::size_t count = out.objects.size();
+  std::vector<char> bone(count, 0), bone_above(count, 0), bone_below(count, 0);
+  for (std::size_t k = 0; k < count; ++k) {
+    bone[k] = bones.count(out.objects[k].name) != 0;
+    if (const auto p = out.objects[k].parent) {
+      bone_above[k] = bone[*p] || bone_above[*p];
+    }
+  }
+  for (std::size_t k = count; k-- > 0;) {
+    if (const auto p = out.objects[k].parent) {
+      bone_below[*p] = bone_below[*p] || bone[k] || bone_below[k];
+    }
+  }
+  if (std::find(bone.begin(), bone.end(), 1) != bone.end()) {
+    for (std::size_t k = 0; k < count; ++k) {
+      if (!bone[k] && !bone_above[k] && !bone_below[k]) {
+        out.objects[k].prop = true;
+        out.objects[k].prop_from_file = true;
+      }
+    }
+  }
   mark_props(out.objects);
   return out;
 }

@@ -30,10 +30,11 @@ struct GltfTake {
 };
 
 // Objects are the nodes that are animated or are bones of a skin; an object's parent is its
-// nearest such ancestor. Props are marked by mark_props (kernel/take.hpp): a root object
-// without child objects, or every part of a small hierarchy beside a skeleton; an object's
-// zone spans its meshes' bounding box. Throws InputError naming the file for anything Assimp cannot
-// read, a file without animation, keys on no regular grid or a non-uniform scale.
+// nearest such ancestor. In a file with skins, every object with no bone above or below it
+// is a prop (prop_from_file); otherwise props are marked by mark_props (kernel/take.hpp): a
+// root object without child objects, or every part of a small hierarchy beside a skeleton.
+// An object's zone spans its meshes' bounding box. Throws InputError naming the file for anything
+// Assimp cannot read, a file without animation, keys on no regular grid or a non-uniform scale.
 GltfTake read_gltf(const std::string& path, std::size_t file_index);
 
 }  // namespace stillpoint

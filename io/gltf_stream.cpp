@@ -90,7 +90,7 @@ void write_gltf_stream(std::ostream& out, const GltfTake& take) {
   for (const Object& o : take.objects) {
     put_string(out, o.name);
     put<std::uint64_t>(out, o.parent ? *o.parent : kNoParent);
-    put<std::uint8_t>(out, o.prop ? 1 : 0);
+    put<std::uint8_t>(out, (o.prop ? 1 : 0) | (o.prop_from_file ? 2 : 0));
     put<std::uint64_t>(out, o.zone.size());
     for (const Eigen::Vector3d& p : o.zone) {
       out.write(reinterpret_cast<const char*>(p.data()), 3 * sizeof(double));
@@ -143,7 +143,12 @@ GltfTake read_gltf_stream(std::string_view bytes, const std::string& path) {
       }
       o.parent = static_cast<std::size_t>(parent);
     }
-    o.prop = in.get<std::uint8_t>() != 0;
+    const auto prop = in.get<std::uint8_t>();
+    if (prop > 3) {
+      in.fail();
+    }
+    o.prop = (prop & 1) != 0;
+    o.prop_from_file = (prop & 2) != 0;
     o.zone.resize(in.count(3 * sizeof(double)));
     for (Eigen::Vector3d& p : o.zone) {
       p = {in.get<double>(), in.get<double>(), in.get<double>()};

@@ -46,8 +46,7 @@ Take load_take(const std::vector<std::string>& paths, const LoadOptions& options
   std::vector<std::vector<Object>> per_file;
   Take take;
   bool any_gltf = false;
-  std::optional<Unit> c3d_unit;                 // the unit of the take's C3D files
-  std::vector<char> from_c3d(paths.size(), 0);  // by file
+  std::optional<Unit> c3d_unit;  // the unit of the take's C3D files
   for (std::size_t f = 0; f < paths.size(); ++f) {
     const std::string& path = paths[f];
     const std::string ext = lower_extension(path);
@@ -87,7 +86,6 @@ Take load_take(const std::vector<std::string>& paths, const LoadOptions& options
                          "no markers, expected 3D points seen on some frame that are not model "
                          "outputs (POINT:ANGLES, FORCES...)");
       }
-      from_c3d[f] = 1;
       for (std::size_t k = 0; k < c3d.plate_loads.size(); ++k) {
         take.force_plates.push_back({f, c3d.plate_numbers[k], std::move(c3d.plate_loads[k])});
       }
@@ -143,19 +141,10 @@ Take load_take(const std::vector<std::string>& paths, const LoadOptions& options
     }
   }
   // Each file marked its own; a small hierarchy alone in its file is a prop only beside the
-  // larger hierarchies of the others. A C3D file's markers are no hierarchy: its props are
-  // its rigid clusters (c3d_objects), kept.
-  std::vector<char> c3d_prop;
-  for (const Object& o : take.objects) {
-    c3d_prop.push_back(o.prop);
-  }
+  // larger hierarchies of the others. Props the files decided themselves (C3D clusters, glTF
+  // nodes outside the skins) stay.
   mark_props(take.objects);
   mark_detached_props(take.objects);
-  for (std::size_t k = 0; k < take.objects.size(); ++k) {
-    if (from_c3d[take.objects[k].file]) {
-      take.objects[k].prop = c3d_prop[k] != 0;
-    }
-  }
 
   if (options.unit) {
     take.unit = *options.unit;

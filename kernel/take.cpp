@@ -27,7 +27,9 @@ void mark_props(std::vector<Object>& objects) {
   const std::size_t largest = n == 0 ? 0 : *std::max_element(size.begin(), size.end());
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t parts = size[root[i]];
-    objects[i].prop = parts == 1 || (parts <= kMaxPropParts && parts < largest);
+    if (!objects[i].prop_from_file) {
+      objects[i].prop = parts == 1 || (parts <= kMaxPropParts && parts < largest);
+    }
   }
 }
 

@@ -26,6 +26,9 @@ struct Object {
   // A prop is an object outside any skeleton hierarchy (see mark_props): a root without
   // child joints, or a part of a small articulated object beside a skeleton.
   bool prop = false;
+  // `prop` was decided by the reader from the file's own structure (C3D markers and rigid
+  // clusters, glTF nodes outside every skin): mark_props leaves it as it is.
+  bool prop_from_file = false;
   // World pose W_O(i) for every frame i: object (joint) coordinates to world, file units.
   std::vector<RigidTransform> world;
   // Its translation from its parent is the same on every frame by construction (a BVH joint
@@ -86,7 +89,8 @@ constexpr std::size_t kMaxPropParts = 4;
 // `objects` and come before their children): on every object of a root hierarchy that is a
 // single object, or that has at most kMaxPropParts objects while another hierarchy has more
 // (an articulated prop beside a skeleton or a hand). A skeleton, or a small hierarchy on its
-// own, is not a prop.
+// own, is not a prop. Objects with prop_from_file keep theirs (and still count in the
+// hierarchies' sizes).
 void mark_props(std::vector<Object>& objects);
 
 // A joint whose offset from its parent changes by more than this fraction of its median

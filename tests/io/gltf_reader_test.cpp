@@ -95,5 +95,115 @@ TEST(GltfReader, OneKeyIsNotAnAnimation) {
   }
 }
 
+// A skinned body of six bones (Hips, Spine, Chest, Neck, Head under Hips, Leg under Hips),
+// each weighting one vertex of its mesh, and beside it an animated cabinet with five drawers
+// outside the skin: six parts, more than a small articulated prop has.
+std::string body_and_cabinet_gltf() {
+  const std::vector<std::string> bones = {"Hips", "Spine", "Chest", "Neck", "Head", "Leg"};
+  const int bone_parent[] = {-1, 0, 1, 2, 3, 0};
+  std::vector<float> data = {0.0f, 1.0f / 24, 2.0f / 24};  // key times
+  std::string accessors = R"({"bufferView":0,"componentType":5126,"count":3,"type":"SCALAR",)"
+                          R"("min":[0],"max":[0.0833334]})";
+  std::string views;
+  std::string channels;
+  std::string samplers;
+  std::size_t offset = 12;
+  int accessor = 1;
+  const auto add_view = [&](std::size_t bytes) {
+    views += R"(,{"buffer":0,"byteOffset":)" + std::to_string(offset) + R"(,"byteLength":)" +
+             std::to_string(bytes) + "}";
+    offset += bytes;
+  };
+  // Translation keys of nodes 1 (Hips) and 7 to 12 (the cabinet and its drawers).
+  for (const int node : {1, 7, 8, 9, 10, 11, 12}) {
+    for (int k = 0; k < 3; ++k) {
+      data.insert(data.end(), {0.1f * static_cast<float>(k * node), 0.5f, 0.0f});
+    }
+    add_view(36);
+    accessors += R"(,{"bufferView":)" + std::to_string(accessor) +
+                 R"(,"componentType":5126,"count":3,"type":"VEC3"})";
+    const std::string sampler = std::to_string(accessor - 1);
+    channels += std::string(channels.empty() ? "" : ",") + R"({"sampler":)" + sampler +
+                R"(,"target":{"node":)" + std::to_string(node) + R"(,"path":"translation"}})";
+    samplers += std::string(samplers.empty() ? "" : ",") + R"({"input":0,"output":)" +
+                std::to_string(accessor) + "}";
+    ++accessor;
+  }
+  // The mesh: six vertices, vertex k weighted 1 to joint k.
+  const int positions = accessor++;
+  for (int k = 0; k < 6; ++k) {
+    data.insert(data.end(), {static_cast<float>(k % 2), static_cast<float>(k), 0.0f});
+  }
+  add_view(72);
+  accessors += R"(,{"bufferView":)" + std::to_string(positions) +
+               R"(,"componentType":5126,"count":6,"type":"VEC3","min":[0,0,0],"max":[1,5,0]})";
+  const int weights = accessor++;
+  for (int k = 0; k < 6; ++k) {
+    data.insert(data.end(), {1.0f, 0.0f, 0.0f, 0.0f});
+  }
+  add_view(96);
+  accessors += R"(,{"bufferView":)" + std::to_string(weights) +
+               R"(,"componentType":5126,"count":6,"type":"VEC4"})";
+  const int joints = accessor++;
+  for (int k = 0; k < 6; ++k) {  // four unsigned bytes per vertex, in one float's bytes
+    const unsigned char j[4] = {static_cast<unsigned char>(k), 0, 0, 0};
+    float f = 0.0f;
+    std::memcpy(&f, j, sizeof f);
+    data.push_back(f);
+  }
+  add_view(24);
+  accessors += R"(,{"bufferView":)" + std::to_string(joints) +
+               R"(,"componentType":5121,"count":6,"type":"VEC4"})";
+  const int inverse_binds = accessor++;  // identities
+  for (int k = 0; k < 6; ++k) {
+    for (int i = 0; i < 16; ++i) {
+      data.push_back(i % 5 == 0 ? 1.0f : 0.0f);
+    }
+  }
+  add_view(384);
+  accessors += R"(,{"bufferView":)" + std::to_string(inverse_binds) +
+               R"(,"componentType":5126,"count":6,"type":"MAT4"})";
+  std::string nodes = R"({"name":"Body","mesh":0,"skin":0})";
+  for (std::size_t b = 0; b < bones.size(); ++b) {
+    std::string children;
+    for (std::size_t c = 0; c < bones.size(); ++c) {
+      if (bone_parent[c] == static_cast<int>(b)) {
+        children += std::string(children.empty() ? "" : ",") + std::to_string(c + 1);
+      }
+    }
+    nodes += R"(,{"name":")" + bones[b] + R"(")" +
+             (children.empty() ? "" : R"(,"children":[)" + children + "]") + "}";
+  }
+  nodes += R"(,{"name":"Cabinet","children":[8,9,10,11,12]})";
+  for (int d = 1; d <= 5; ++d) {
+    nodes += R"(,{"name":"Drawer)" + std::to_string(d) + R"("})";
+  }
+  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0,1,7]}],"nodes":[)" + nodes +
+         R"(],"skins":[{"joints":[1,2,3,4,5,6],"skeleton":1,"inverseBindMatrices":)" +
+         std::to_string(inverse_binds) + R"(}],)" +
+         R"("meshes":[{"primitives":[{"attributes":{"POSITION":)" + std::to_string(positions) +
+         R"(,"WEIGHTS_0":)" + std::to_string(weights) + R"(,"JOINTS_0":)" + std::to_string(joints) +
+         R"(}}]}],)" + R"("buffers":[{"byteLength":)" + std::to_string(data.size() * 4) +
+         R"(,"uri":"data:application/octet-stream;base64,)" + base64(data) +
+         R"("}],"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":12})" + views +
+         R"(],"accessors":[)" + accessors + R"(],"animations":[{"channels":[)" + channels +
+         R"(],"samplers":[)" + samplers + "]}]}";
+}
+
+TEST(GltfReader, AnimatedNodesOutsideTheSkinsAreProps) {
+  const test::TempFile f(body_and_cabinet_gltf(), "cabinet.gltf");
+  const GltfTake take = read_gltf(f.path(), 0);
+  ASSERT_EQ(take.frames, 3u);
+  std::size_t props = 0;
+  for (const Object& o : take.objects) {
+    const bool cabinet = o.name == "Cabinet" || o.name.rfind("Drawer", 0) == 0;
+    EXPECT_EQ(o.prop, cabinet) << o.name;
+    EXPECT_EQ(o.prop_from_file, cabinet) << o.name;
+    props += o.prop;
+  }
+  EXPECT_EQ(props, 6u);
+  EXPECT_EQ(take.objects.size(), 12u);
+}
+
 }  // namespace
 }  // namespace stillpoint

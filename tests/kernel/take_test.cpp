@@ -78,6 +78,23 @@ TEST(Take, PropsAreLoneRootsAndSmallHierarchiesBesideASkeleton) {
   EXPECT_EQ(props(hierarchy(parents)), expected);
 }
 
+TEST(Take, PropsDecidedByTheFileStay) {
+  // A lone marker that the file says is no prop, and a six-part object it says is one.
+  std::vector<Object> objects = hierarchy({-1, 0, 1, 1, 0, -1, -1, 6, 6, 6, 6, 6});
+  objects[5].prop = false;
+  objects[5].prop_from_file = true;
+  for (std::size_t k = 6; k < objects.size(); ++k) {
+    objects[k].prop = true;
+    objects[k].prop_from_file = true;
+  }
+  mark_props(objects);
+  std::vector<bool> expected(objects.size(), false);
+  for (std::size_t k = 6; k < objects.size(); ++k) {
+    expected[k] = true;
+  }
+  EXPECT_EQ(props(objects), expected);
+}
+
 // Objects of one hierarchy posed on `frames` frames: object k at world translation
 // position(k, f), no rotation.
 std::vector<Object> posed(
