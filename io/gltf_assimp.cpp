@@ -228,6 +228,7 @@ GltfTake read_gltf_assimp(const std::string& path) {
   }
   // Forward kinematics of every node on every frame, in double.
   std::vector<Eigen::Matrix4d> world(nodes.size());
+  std::vector<Eigen::Matrix4d> world0(nodes.size());  // on frame 0, for the zones
   std::vector<double> scale_of(out.objects.size(), 1.0);
   for (std::size_t f = 0; f < out.frames; ++f) {
     const double t = times[f];
@@ -254,6 +255,9 @@ GltfTake read_gltf_assimp(const std::string& path) {
       world[i] = node_parent[i] < 0
                      ? local
                      : Eigen::Matrix4d(world[static_cast<std::size_t>(node_parent[i])] * local);
+      if (f == 0) {
+        world0[i] = world[i];
+      }
       if (object_of[i] < 0) {
         continue;
       }
@@ -282,24 +286,43 @@ GltfTake read_gltf_assimp(const std::string& path) {
           out.objects[p].world[0].inverse().apply(out.objects[k].world[0].translation));
     }
   }
+  // A mesh counts for its node's object, or for the nearest object above a node that is not
+  // animated itself (an animated empty carrying its mesh on a child node); skinned meshes
+  // only on an object's own node (a body's mesh is not a zone of the node above it).
   for (std::size_t i = 0; i < nodes.size(); ++i) {
-    if (object_of[i] < 0 || nodes[i]->mNumMeshes == 0) {
+    if (nodes[i]->mNumMeshes == 0) {
       continue;
     }
-    const std::size_t k = static_cast<std::size_t>(object_of[i]);
+    int owner = object_of[i];
+    for (int p = node_parent[i]; owner < 0 && p >= 0;
+         p = node_parent[static_cast<std::size_t>(p)]) {
+      owner = object_of[static_cast<std::size_t>(p)];
+    }
+    if (owner < 0) {
+      continue;
+    }
+    const bool own = object_of[i] == owner;
+    const std::size_t k = static_cast<std::size_t>(owner);
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
     for (unsigned m = 0; m < nodes[i]->mNumMeshes; ++m) {
       const aiMesh* mesh = scene->mMeshes[nodes[i]->mMeshes[m]];
+      if (!own && mesh->mNumBones > 0) {
+        continue;
+      }
       for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
         lo = lo.cwiseMin(vec(mesh->mVertices[v]));
         hi = hi.cwiseMax(vec(mesh->mVertices[v]));
       }
     }
     if (std::isfinite(lo.x())) {
+      const RigidTransform& frame0 = out.objects[k].world[0];
       for (int c = 0; c < 8; ++c) {
         const Eigen::Vector3d corner((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
                                      (c & 4) ? hi.z() : lo.z());
-        out.objects[k].zone.push_back(scale_of[k] * corner);
+        // In the object's coordinates, without its scale (object poses are rigid).
+        out.objects[k].zone.push_back(
+            own ? Eigen::Vector3d(scale_of[k] * corner)
+                : frame0.inverse().apply((world0[i] * corner.homogeneous()).head<3>()));
       }
     }
   }

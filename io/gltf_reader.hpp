@@ -33,7 +33,9 @@ struct GltfTake {
 // nearest such ancestor. In a file with skins, every object with no bone above or below it
 // is a prop (prop_from_file); otherwise props are marked by mark_props (kernel/take.hpp): a
 // root object without child objects, or every part of a small hierarchy beside a skeleton.
-// An object's zone spans its meshes' bounding box. Throws InputError naming the file for anything
+// An object's zone spans the bounding boxes of its meshes and of those on nodes below it
+// that are not animated (an animated empty carrying its mesh on a child node; skinned
+// meshes only on the object's own node). Throws InputError naming the file for anything
 // Assimp cannot read, a file without animation, keys on no regular grid or a non-uniform scale.
 GltfTake read_gltf(const std::string& path, std::size_t file_index);
 

@@ -97,7 +97,8 @@ TEST(GltfReader, OneKeyIsNotAnAnimation) {
 
 // A skinned body of six bones (Hips, Spine, Chest, Neck, Head under Hips, Leg under Hips),
 // each weighting one vertex of its mesh, and beside it an animated cabinet with five drawers
-// outside the skin: six parts, more than a small articulated prop has.
+// outside the skin: six parts, more than a small articulated prop has. The last drawer's mesh
+// (the body's vertices, 1 x 5 x 0) hangs on a child node that is not animated, 0.3 along z.
 std::string body_and_cabinet_gltf() {
   const std::vector<std::string> bones = {"Hips", "Spine", "Chest", "Neck", "Head", "Leg"};
   const int bone_parent[] = {-1, 0, 1, 2, 3, 0};
@@ -175,14 +176,17 @@ std::string body_and_cabinet_gltf() {
              (children.empty() ? "" : R"(,"children":[)" + children + "]") + "}";
   }
   nodes += R"(,{"name":"Cabinet","children":[8,9,10,11,12]})";
-  for (int d = 1; d <= 5; ++d) {
+  for (int d = 1; d <= 4; ++d) {
     nodes += R"(,{"name":"Drawer)" + std::to_string(d) + R"("})";
   }
+  nodes += R"(,{"name":"Drawer5","children":[13]},{"name":"Handle","mesh":1,)"
+           R"("translation":[0,0,0.3]})";
   return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0,1,7]}],"nodes":[)" + nodes +
          R"(],"skins":[{"joints":[1,2,3,4,5,6],"skeleton":1,"inverseBindMatrices":)" +
          std::to_string(inverse_binds) + R"(}],)" +
          R"("meshes":[{"primitives":[{"attributes":{"POSITION":)" + std::to_string(positions) +
          R"(,"WEIGHTS_0":)" + std::to_string(weights) + R"(,"JOINTS_0":)" + std::to_string(joints) +
+         R"(}}]},{"primitives":[{"attributes":{"POSITION":)" + std::to_string(positions) +
          R"(}}]}],)" + R"("buffers":[{"byteLength":)" + std::to_string(data.size() * 4) +
          R"(,"uri":"data:application/octet-stream;base64,)" + base64(data) +
          R"("}],"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":12})" + views +
@@ -203,6 +207,19 @@ TEST(GltfReader, AnimatedNodesOutsideTheSkinsAreProps) {
   }
   EXPECT_EQ(props, 6u);
   EXPECT_EQ(take.objects.size(), 12u);
+  // The handle's mesh is in the last drawer's zone, in the drawer's coordinates.
+  const Object& drawer = take.objects.back();
+  ASSERT_EQ(drawer.name, "Drawer5");
+  ASSERT_EQ(drawer.zone.size(), 9u);  // the origin and the mesh's eight corners
+  for (const Eigen::Vector3d& corner :
+       {Eigen::Vector3d(0, 0, 0.3), Eigen::Vector3d(1, 5, 0.3), Eigen::Vector3d(1, 0, 0.3)}) {
+    bool found = false;
+    for (const Eigen::Vector3d& p : drawer.zone) {
+      found = found || (p - corner).norm() < 1e-6;
+    }
+    EXPECT_TRUE(found) << corner.transpose();
+  }
+  EXPECT_EQ(take.objects[take.objects.size() - 2].zone.size(), 1u);  // Drawer4: no mesh
 }
 
 }  // namespace
