@@ -34,9 +34,10 @@ struct C3dFile {
   // (negative residual) on that frame.
   std::vector<double> positions;
   // Per force plate of FORCE_PLATFORM (types 1 to 3, whose channels give the vertical force
-  // directly), per frame: the mean of |Fz| over the frame's analog samples, in the analog
-  // channels' unit (N), with ANALOG:OFFSET, SCALE and GEN_SCALE applied. A plate whose
-  // channels are missing or of another type is left out (`plate_numbers` says which are in).
+  // directly, and 4, whose six channels give it through the third row of CAL_MATRIX), per
+  // frame: the mean of |Fz| over the frame's analog samples, in the analog channels' unit
+  // (N), with ANALOG:OFFSET, SCALE and GEN_SCALE applied. A plate whose channels are missing
+  // or of another type is left out (`plate_numbers` says which are in).
   std::vector<std::vector<double>> plate_loads;
   std::vector<std::size_t> plate_numbers;  // 1-based, in FORCE_PLATFORM order
 

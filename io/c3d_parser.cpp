@@ -377,17 +377,32 @@ class Reader {
     const Parameter* channel_param = find("FORCE_PLATFORM", "CHANNEL");
     const std::size_t rows =
         channel_param != nullptr && !channel_param->dims.empty() ? channel_param->dims[0] : 0;
+    // Type 4: FORCE_PLATFORM:CAL_MATRIX, 6 x 6 per plate with the row index varying fastest,
+    // maps the six scaled channels to forces and moments; Fz is its third row. Absent or
+    // empty (some systems write it so): the identity, the channels as for type 2.
+    const std::vector<double> calibration = values("FORCE_PLATFORM", "CAL_MATRIX");
     const std::vector<double> offsets = values("ANALOG", "OFFSET");
     const std::vector<double> scales = values("ANALOG", "SCALE");
     const double general = real("ANALOG", "GEN_SCALE").value_or(1.0);
     for (std::size_t plate = 0; plate < kinds.size(); ++plate) {
-      // The plate's vertical channels, 0-based: Fz for types 1 and 2, fz1..fz4 for type 3.
+      // The channels the plate's vertical load sums, 0-based, and their weights: Fz for
+      // types 1 and 2, fz1..fz4 for type 3, the six channels through the calibration for 4.
       std::vector<std::size_t> vertical;
       const int kind = static_cast<int>(kinds[plate]);
-      const std::vector<std::size_t> rows_used = kind == 1 || kind == 2
-                                                     ? std::vector<std::size_t>{2}
-                                                 : kind == 3 ? std::vector<std::size_t>{4, 5, 6, 7}
-                                                             : std::vector<std::size_t>{};
+      std::vector<std::size_t> rows_used;
+      std::vector<double> weights;
+      if (kind == 1 || kind == 2) {
+        rows_used = {2};
+      } else if (kind == 3) {
+        rows_used = {4, 5, 6, 7};
+      } else if (kind == 4 && (calibration.empty() || calibration.size() >= 36 * (plate + 1))) {
+        rows_used = {0, 1, 2, 3, 4, 5};
+        for (std::size_t j = 0; j < 6; ++j) {
+          weights.push_back(calibration.empty() ? (j == 2 ? 1.0 : 0.0)
+                                                : calibration[36 * plate + 6 * j + 2]);
+        }
+      }
+      weights.resize(rows_used.size(), 1.0);
       for (const std::size_t r : rows_used) {
         const std::size_t k = plate * rows + r;
         if (r < rows && k < table.size() && table[k] >= 1 &&
@@ -403,11 +418,12 @@ class Reader {
         double sum = 0.0;
         for (std::size_t s = 0; s < samples; ++s) {
           double fz = 0.0;
-          for (const std::size_t c : vertical) {
+          for (std::size_t v = 0; v < vertical.size(); ++v) {
+            const std::size_t c = vertical[v];
             const double raw = word(data, data.analog_at(f) + (s * channels + c) * data.word);
             const double offset = c < offsets.size() ? offsets[c] : 0.0;
             const double channel_scale = c < scales.size() ? scales[c] : 1.0;
-            fz += (raw - offset) * general * channel_scale;
+            fz += weights[v] * ((raw - offset) * general * channel_scale);
           }
           sum += std::abs(fz);
         }

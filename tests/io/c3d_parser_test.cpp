@@ -81,6 +81,29 @@ TEST(C3dParser, ForcePlateLoadsFromTheirAnalogChannels) {
   }
 }
 
+// A type-4 plate: its calibration matrix (row index fastest) maps the six channels to forces
+// and moments, and the vertical load is the third row's. Here Fz = 2 Fz' - 0.5 Mx'.
+TEST(C3dParser, Type4ForcePlatesApplyTheirCalibrationMatrix) {
+  test::C3dSpec spec = two_markers();
+  spec.analog_channels = 6;
+  spec.analog_words = 6;
+  spec.analog = {{0, 0, 0, 0, 0, 0}, {7, 3, -100, 40, 0, 0}};
+  spec.plate_type = 4;
+  spec.plate_channels = {1, 2, 3, 4, 5, 6};
+  spec.plate_calibration.assign(36, 0.0);
+  spec.plate_calibration[6 * 2 + 2] = 2.0;   // row 2 (Fz), column 2 (Fz')
+  spec.plate_calibration[6 * 3 + 2] = -0.5;  // row 2, column 3 (Mx')
+  spec.plate_calibration[6 * 2 + 0] = 9.0;   // row 0 (Fx), column 2: not vertical
+  const C3dFile f = parse_c3d(test::c3d_file(spec), "plate.c3d");
+  ASSERT_EQ(f.plate_loads.size(), 1u);
+  EXPECT_EQ(f.plate_loads[0], (std::vector<double>{0.0, 220.0}));  // |2 (-100) - 0.5 (40)|
+  // Without a calibration matrix (or with an empty one) the channels are the forces, as for
+  // type 2.
+  spec.plate_calibration.clear();
+  EXPECT_EQ(parse_c3d(test::c3d_file(spec), "plate.c3d").plate_loads,
+            (std::vector<std::vector<double>>{{0.0, 100.0}}));
+}
+
 TEST(C3dParser, MalformedFilesNameTheByteAndWhatWasExpected) {
   const std::string good = test::c3d_file(two_markers());
   const auto message = [](const std::string& bytes) {

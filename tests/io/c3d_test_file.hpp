@@ -27,6 +27,7 @@ struct C3dSpec {
   int analog_offset = 0;                    // ANALOG:OFFSET of every channel
   int plate_type = 0;
   std::vector<int> plate_channels;
+  std::vector<double> plate_calibration;  // FORCE_PLATFORM:CAL_MATRIX (6 x 6 x 1), when given
 };
 
 class C3dBytes {
@@ -155,6 +156,13 @@ inline std::string c3d_file(const C3dSpec& s) {
     scalar16("USED", 1);
     array16("TYPE", {1}, {s.plate_type});
     array16("CHANNEL", {static_cast<int>(s.plate_channels.size()), 1}, s.plate_channels);
+    if (!s.plate_calibration.empty()) {
+      C3dBytes d(s.processor);
+      for (const double v : s.plate_calibration) {
+        d.f32(v);
+      }
+      c3d_parameter(p, group_id, "CAL_MATRIX", 4, {6, 6, 1}, d.bytes);
+    }
   }
   p.u8(0), p.u8(0);  // end of the parameters
   p.pad_to_block();
