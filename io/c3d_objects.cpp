@@ -19,9 +19,9 @@ bool seen(const double* p) {
 }
 
 // One marker's positions on every frame, gaps filled (c3d_objects.hpp); empty when it is never
-// seen. `filled` counts the frames filled in.
+// seen. `filled`, when given, gets 1 on the frames filled in.
 std::vector<Eigen::Vector3d> filled_track(const C3dFile& file, std::size_t point,
-                                          std::size_t* filled = nullptr) {
+                                          std::vector<char>* filled = nullptr) {
   std::vector<std::size_t> frames;
   for (std::size_t f = 0; f < file.frames; ++f) {
     if (seen(file.at(f, point))) {
@@ -32,8 +32,11 @@ std::vector<Eigen::Vector3d> filled_track(const C3dFile& file, std::size_t point
   if (frames.empty()) {
     return out;
   }
-  if (filled != nullptr) {
-    *filled = file.frames - frames.size();
+  if (filled != nullptr && frames.size() < file.frames) {
+    filled->assign(file.frames, 1);
+    for (const std::size_t f : frames) {
+      (*filled)[f] = 0;
+    }
   }
   const auto pos = [&](std::size_t f) { return Eigen::Vector3d(file.at(f, point)); };
   out.resize(file.frames);
@@ -159,7 +162,12 @@ std::optional<Object> cluster_object(const C3dFile& file, const std::vector<std:
       posed[f] = 1;
     }
   }
-  o.filled_frames = static_cast<std::size_t>(std::count(posed.begin(), posed.end(), 0));
+  if (std::find(posed.begin(), posed.end(), 0) != posed.end()) {
+    o.filled.resize(file.frames);
+    for (std::size_t f = 0; f < file.frames; ++f) {
+      o.filled[f] = posed[f] ? 0 : 1;
+    }
+  }
   // Unposed frames: interpolated between the posed frames around them, held at the ends.
   std::optional<std::size_t> before;
   for (std::size_t f = 0; f < file.frames; ++f) {
@@ -252,8 +260,11 @@ Object axes_object(const C3dFile& file, std::size_t o, std::size_t a, std::size_
   Object obj;
   obj.world.resize(file.frames);
   for (std::size_t f = 0; f < file.frames; ++f) {
-    obj.filled_frames +=
-        !(seen(file.at(f, o)) && seen(file.at(f, a)) && seen(file.at(f, l)) && seen(file.at(f, p)));
+    if (!(seen(file.at(f, o)) && seen(file.at(f, a)) && seen(file.at(f, l)) &&
+          seen(file.at(f, p)))) {
+      obj.filled.resize(file.frames, 0);
+      obj.filled[f] = 1;
+    }
   }
   std::vector<double> lengths;
   for (std::size_t f = 0; f < file.frames; ++f) {
@@ -365,13 +376,11 @@ std::vector<Object> c3d_objects(const C3dFile& file, std::size_t file_index,
       }
     }
     for (const std::size_t m : members) {
-      std::size_t filled = 0;
-      const std::vector<Eigen::Vector3d> track = filled_track(file, m, &filled);
+      Object o;
+      const std::vector<Eigen::Vector3d> track = filled_track(file, m, &o.filled);
       if (track.empty()) {
         continue;
       }
-      Object o;
-      o.filled_frames = filled;
       o.world.resize(file.frames);
       for (std::size_t f = 0; f < file.frames; ++f) {
         o.world[f].translation = track[f];

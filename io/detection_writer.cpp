@@ -82,6 +82,16 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
       e["local_direction"] = vec(c.local_direction);
     }
     e["max_drift"] = c.max_drift;
+    // Frames of the constraint on which the object's or the reference's pose was
+    // interpolated, not measured (C3D gaps): only when there are any.
+    std::size_t interpolated = 0;
+    for (std::size_t f = c.start; f <= c.end; ++f) {
+      interpolated += take.objects[c.object].filled_at(f) ||
+                      (c.reference && take.objects[*c.reference].filled_at(f));
+    }
+    if (interpolated > 0) {
+      e["interpolated_frames"] = interpolated;
+    }
     list.push_back(std::move(e));
     ++by_kind[std::string(kind_name(c.kind))];
   }

@@ -18,6 +18,8 @@ struct DetectionCounts {
 
 // {"schema": "stillpoint/1", "take": {...}, "parameters": {...}, "constraints": [...],
 //  "summary": {...}} on one line, then a newline. Geometry is in file units, tolerances in SI.
+// A constraint over frames whose pose was interpolated for its object or reference
+// (Object::filled) says how many: "interpolated_frames".
 void write_detection_json(std::ostream& out, const Take& take, const DetectionSettings& settings,
                           const std::vector<Constraint>& constraints,
                           const DetectionCounts& counts);

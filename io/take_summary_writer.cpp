@@ -15,8 +15,8 @@ void write_tree(std::ostream& out, const Take& take, std::size_t index, int dept
   if (o.prop) {
     out << "  (prop)";
   }
-  if (o.filled_frames != 0) {
-    out << "  (" << o.filled_frames << " of " << take.frames << " frames filled in)";
+  if (o.filled_frames() != 0) {
+    out << "  (" << o.filled_frames() << " of " << take.frames << " frames filled in)";
   }
   out << '\n';
   for (std::size_t c : children_of(take, index)) {
@@ -84,7 +84,7 @@ void write_take_summary_json(std::ostream& out, const Take& take) {
     e["parent"] = o.parent ? nlohmann::ordered_json(take.objects[*o.parent].name)
                            : nlohmann::ordered_json(nullptr);
     e["prop"] = o.prop;
-    e["filled_frames"] = o.filled_frames;
+    e["filled_frames"] = o.filled_frames();
     e["file"] = take.files[o.file];
     objects.push_back(std::move(e));
   }

@@ -4,6 +4,7 @@
 // Frames are 0..frames-1 at `fps`; frame i is at time i / fps seconds. Positions are in the
 // file's unit; `metres_per_unit` converts them to metres.
 
+#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -39,9 +40,17 @@ struct Object {
   // joint to its children; detection inflates it by a radius. A single point when the
   // object has no children or its children sit on the joint.
   std::vector<Eigen::Vector3d> zone{Eigen::Vector3d::Zero()};
-  // Frames whose pose was interpolated, not measured: a C3D marker not seen, a cluster with
-  // fewer than three of its markers seen (io/c3d_objects.hpp). 0 for BVH and glTF.
-  std::size_t filled_frames = 0;
+  // Per frame, 1 where the pose was interpolated, not measured: a C3D marker not seen, a
+  // cluster with fewer than three of its markers seen (io/c3d_objects.hpp). Empty when every
+  // frame is measured (BVH, glTF).
+  std::vector<char> filled;
+
+  // How many frames' poses were interpolated.
+  std::size_t filled_frames() const {
+    return static_cast<std::size_t>(std::count(filled.begin(), filled.end(), 1));
+  }
+  // Whether frame f's pose was interpolated.
+  bool filled_at(std::size_t f) const { return f < filled.size() && filled[f] != 0; }
 };
 
 // A force plate's vertical load on every frame of the take (C3D FORCE_PLATFORM and its analog

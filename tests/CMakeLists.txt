@@ -24,6 +24,7 @@ add_executable(stillpoint_tests
   io/c3d_parser_test.cpp
   io/file_bytes_test.cpp
   io/text_format_test.cpp
+  io/detection_writer_test.cpp
   io/bvh_kinematics_test.cpp
   io/take_loader_test.cpp
   io/decimal_test.cpp

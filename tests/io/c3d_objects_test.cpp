@@ -81,10 +81,11 @@ TEST(C3dObjects, RigidClustersSegmentsAndMarkers) {
   EXPECT_TRUE(wrist.world[1].rotation.isIdentity());
   EXPECT_DOUBLE_EQ(wrist.world[1].translation.x(), 1010.0);
   EXPECT_DOUBLE_EQ(wrist.world[2].translation.x(), 1020.0);
-  EXPECT_EQ(wrist.filled_frames, 2u);
-  EXPECT_EQ(box.filled_frames, 0u);  // three of four markers still pose it
+  EXPECT_EQ(wrist.filled_frames(), 2u);
+  EXPECT_EQ(wrist.filled, (std::vector<char>{0, 1, 1, 0, 0, 0}));
+  EXPECT_TRUE(box.filled.empty());  // three of four markers still pose it
   const Object& foot = objects[2];
-  EXPECT_EQ(foot.filled_frames, 0u);
+  EXPECT_EQ(foot.filled_frames(), 0u);
   EXPECT_EQ(foot.name, "FOO");
   EXPECT_FALSE(foot.prop);
   ASSERT_EQ(foot.zone.size(), 2u);
