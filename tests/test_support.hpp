@@ -17,6 +17,14 @@ inline std::string shared_mocap_dir() {
   return std::filesystem::is_directory(dir) ? dir.string() : std::string();
 }
 
+// In a test body: declares `name`, the shared takes folder, and skips the test when it is
+// absent (GTEST_SKIP returns from the test body, so this cannot be a function).
+#define STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(name)                  \
+  const std::string name = ::stillpoint::test::shared_mocap_dir(); \
+  if (name.empty()) {                                              \
+    GTEST_SKIP() << "../shared/data/mocap is absent";              \
+  }
+
 // The ManipNet take of the shared folder `dir`: the mug and the two hands, one take.
 inline std::vector<std::string> manipnet_mug_files(const std::string& dir) {
   return {dir + "/manipnet_mug1_object.bvh", dir + "/manipnet_mug1_leftHand.bvh",

@@ -25,10 +25,7 @@ struct SharedTake {
 class SharedTakes : public ::testing::TestWithParam<SharedTake> {};
 
 TEST_P(SharedTakes, ReadCorrectly) {
-  const std::string dir = test::shared_mocap_dir();
-  if (dir.empty()) {
-    GTEST_SKIP() << "../shared/data/mocap is absent";
-  }
+  STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
   const SharedTake& s = GetParam();
   const std::string path = dir + "/" + s.file;
   const Take take = load_take({path});
@@ -75,10 +72,7 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(SharedTakes, ManipNetObjectAndHandsFormOneTake) {
-  const std::string dir = test::shared_mocap_dir();
-  if (dir.empty()) {
-    GTEST_SKIP() << "../shared/data/mocap is absent";
-  }
+  STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
   const Take take = load_take(test::manipnet_mug_files(dir));
   EXPECT_EQ(take.frames, 4000u);
   ASSERT_EQ(take.objects.size(), 35u);

@@ -31,10 +31,7 @@ bool of_foot(const std::string& name, char side) {
 }
 
 TEST(GaitEvents, FootStrikesAndFootOffsBoundTheFeetsConstraints) {
-  const std::string dir = test::shared_mocap_dir();
-  if (dir.empty()) {
-    GTEST_SKIP() << "../shared/data/mocap is absent";
-  }
+  STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
   const Take take = load_take({dir + "/c3dorg_pyCGM2_CGM24_Walking01_events.c3d"});
   ASSERT_EQ(take.frames, 493u);
   EXPECT_EQ(take.file_first_frame, 63u);

@@ -167,19 +167,13 @@ TEST(Props, ABallInsideTheSkeletonsHierarchyIsAProp) {
 }
 
 TEST(Props, ManipNetMugIsHeldWheneverItMoves) {
-  const std::string dir = test::shared_mocap_dir();
-  if (dir.empty()) {
-    GTEST_SKIP() << "../shared/data/mocap is absent";
-  }
+  STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
   const Take take = load_take(test::manipnet_mug_files(dir));
   EXPECT_GE(hand_coverage(take, "mug1"), 0.5);
 }
 
 TEST(Props, HumotoTableFromGlbIsHeldWheneverItMoves) {
-  const std::string dir = test::shared_mocap_dir();
-  if (dir.empty()) {
-    GTEST_SKIP() << "../shared/data/mocap is absent";
-  }
+  STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
   const Take take =
       load_take({dir + "/humoto_carry_side_table_with_both_hands_walk_around-536.glb"});
   EXPECT_EQ(take.frames, 251u);
@@ -196,10 +190,7 @@ TEST(Props, HumotoTableFromGlbIsHeldWheneverItMoves) {
 }
 
 TEST(Props, ViconBoxFromC3dMarkersIsHeldWheneverItMoves) {
-  const std::string dir = test::shared_mocap_dir();
-  if (dir.empty()) {
-    GTEST_SKIP() << "../shared/data/mocap is absent";
-  }
+  STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
   // The box's eight markers ("boite:*") are one rigid prop; the subject's are markers.
   const Take take = load_take({dir + "/ezc3d_vicon_box_and_right_arm.c3d"});
   EXPECT_EQ(take.frames, 580u);

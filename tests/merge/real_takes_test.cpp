@@ -46,10 +46,7 @@ bool descends_from(const Take& take, std::size_t i, std::size_t ancestor) {
 class RealTakes : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RealTakes, ConstraintsHoldAndStancesAreCovered) {
-  const std::string dir = test::shared_mocap_dir();
-  if (dir.empty()) {
-    GTEST_SKIP() << "../shared/data/mocap is absent";
-  }
+  STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
   const std::string path = dir + "/" + GetParam();
   const Take take = load_take({path});
   const Detection d = detect_constraints(take, DetectionSettings{});
