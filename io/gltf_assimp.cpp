@@ -203,17 +203,21 @@ GltfTake read_gltf_assimp(const std::string& path) {
     }
   }
   std::vector<int> object_of(nodes.size(), -1);
-  std::vector<int> object_parent;
+  // The nearest object strictly above node i, -1 for none.
+  const auto object_above = [&](std::size_t i) {
+    int found = -1;
+    for (int p = node_parent[i]; p >= 0 && found < 0;
+         p = node_parent[static_cast<std::size_t>(p)]) {
+      found = object_of[static_cast<std::size_t>(p)];
+    }
+    return found;
+  };
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const std::string name = nodes[i]->mName.C_Str();
     if (channels.count(name) == 0 && bones.count(name) == 0) {
       continue;
     }
-    int parent = -1;
-    for (int p = node_parent[i]; p >= 0 && parent < 0;
-         p = node_parent[static_cast<std::size_t>(p)]) {
-      parent = object_of[static_cast<std::size_t>(p)];
-    }
+    const int parent = object_above(i);
     object_of[i] = static_cast<int>(out.objects.size());
     Object o;
     o.name = name;
@@ -293,15 +297,11 @@ GltfTake read_gltf_assimp(const std::string& path) {
     if (nodes[i]->mNumMeshes == 0) {
       continue;
     }
-    int owner = object_of[i];
-    for (int p = node_parent[i]; owner < 0 && p >= 0;
-         p = node_parent[static_cast<std::size_t>(p)]) {
-      owner = object_of[static_cast<std::size_t>(p)];
-    }
+    const bool own = object_of[i] >= 0;
+    const int owner = own ? object_of[i] : object_above(i);
     if (owner < 0) {
       continue;
     }
-    const bool own = object_of[i] == owner;
     const std::size_t k = static_cast<std::size_t>(owner);
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
     for (unsigned m = 0; m < nodes[i]->mNumMeshes; ++m) {
@@ -315,14 +315,14 @@ GltfTake read_gltf_assimp(const std::string& path) {
       }
     }
     if (std::isfinite(lo.x())) {
-      const RigidTransform& frame0 = out.objects[k].world[0];
+      const RigidTransform to_object = out.objects[k].world[0].inverse();
       for (int c = 0; c < 8; ++c) {
         const Eigen::Vector3d corner((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
                                      (c & 4) ? hi.z() : lo.z());
         // In the object's coordinates, without its scale (object poses are rigid).
         out.objects[k].zone.push_back(
             own ? Eigen::Vector3d(scale_of[k] * corner)
-                : frame0.inverse().apply((world0[i] * corner.homogeneous()).head<3>()));
+                : to_object.apply((world0[i] * corner.homogeneous()).head<3>()));
       }
     }
   }
