@@ -14,6 +14,7 @@
 #include "cli/run.hpp"
 #include "io/detection_writer.hpp"
 #include "io/input_error.hpp"
+#include "io/take_grouping.hpp"
 #include "io/take_loader.hpp"
 #include "kernel/ascii.hpp"
 #include "kernel/parallel_for.hpp"
@@ -30,8 +31,9 @@ bool is_take_file(const std::filesystem::path& p) {
 
 }  // namespace
 
-std::vector<std::string> batch_takes(const std::vector<std::string>& inputs, std::size_t shard,
-                                     std::size_t shards) {
+std::vector<std::vector<std::string>> batch_takes(const std::vector<std::string>& inputs,
+                                                  std::size_t shard, std::size_t shards,
+                                                  bool group_files) {
   std::vector<std::string> all;
   for (const std::string& in : inputs) {
     std::error_code ec;
@@ -53,17 +55,26 @@ std::vector<std::string> batch_takes(const std::vector<std::string>& inputs, std
   }
   std::sort(all.begin(), all.end());
   all.erase(std::unique(all.begin(), all.end()), all.end());
-  std::vector<std::string> mine;
-  for (std::size_t i = 0; i < all.size(); ++i) {
+  std::vector<std::vector<std::string>> takes;
+  if (group_files) {
+    takes = group_take_files(all);
+  } else {
+    for (const std::string& path : all) {
+      takes.push_back({path});
+    }
+  }
+  std::vector<std::vector<std::string>> mine;
+  for (std::size_t i = 0; i < takes.size(); ++i) {
     if (i % shards == shard) {
-      mine.push_back(all[i]);
+      mine.push_back(std::move(takes[i]));
     }
   }
   return mine;
 }
 
 int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err, bool progress) {
-  const std::vector<std::string> takes = batch_takes(o.inputs, o.shard, o.shards);
+  const std::vector<std::vector<std::string>> takes =
+      batch_takes(o.inputs, o.shard, o.shards, o.group_files);
   std::vector<std::string> lines(takes.size());
   std::vector<std::string> errors(takes.size());  // empty for a take that succeeded
   std::vector<std::size_t> found(takes.size(), 0);
@@ -81,14 +92,18 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err, bool 
       LoadOptions load;
       load.unit = o.unit;
       load.threads = per_take;
-      const Take take = load_take({takes[i]}, load);
+      const Take take = load_take(takes[i], load);
       const Detection d = detect_constraints(take, o.settings, per_take);
       write_detection_json(line, take, o.settings, d.constraints, {d.pairs, d.elementary});
       found[i] = d.constraints.size();
     } catch (const std::exception& e) {
       // One bad take never loses the others: it becomes an error line.
       errors[i] = e.what();
-      nlohmann::ordered_json j{{"file", takes[i]}, {"error", errors[i]}};
+      nlohmann::ordered_json j{{"file", takes[i].front()}};
+      if (takes[i].size() > 1) {
+        j["files"] = takes[i];
+      }
+      j["error"] = errors[i];
       line.str("");
       line << j.dump() << '\n';
     }

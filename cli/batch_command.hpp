@@ -19,18 +19,23 @@ struct BatchOptions {
   std::size_t shard = 0;            // this shard, 0-based
   std::size_t shards = 1;           // number of shards
   std::optional<Unit> unit;
+  // Files of one take found together (group_take_files: a prop's BVH file with the hands'
+  // files); false: every file a take of its own.
+  bool group_files = true;
   DetectionSettings settings;
 };
 
 // The takes of `inputs` (files as given; in folders, searched recursively, every .bvh, .c3d,
-// .glb and .gltf file, each one take) in a fixed order (sorted paths), then those of shard k
-// of n: the
+// .glb and .gltf file), each the files of one take (group_take_files, or one file each
+// without `group_files`), in a fixed order (sorted paths), then those of shard k of n: the
 // i-th take belongs to shard i mod n. Throws InputError for a missing input.
-std::vector<std::string> batch_takes(const std::vector<std::string>& inputs, std::size_t shard,
-                                     std::size_t shards);
+std::vector<std::vector<std::string>> batch_takes(const std::vector<std::string>& inputs,
+                                                  std::size_t shard, std::size_t shards,
+                                                  bool group_files = true);
 
 // Runs every take, writes one line per take in take order (the detect JSON, or
-// {"file": ..., "error": ...}), a progress bar on `err` when it is a terminal
+// {"file": ..., "error": ...}, with "files" for a take of several), a progress bar on `err` when it
+// is a terminal
 // (`progress`), and a summary line on `err`. Returns 0, or 1 if any take failed.
 int run_batch(const BatchOptions& options, std::ostream& out, std::ostream& err, bool progress);
 

@@ -227,11 +227,17 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   batch->add_option("-j,--jobs", batch_options.jobs, "parallel takes (default: all cores)");
   batch->add_option("--shard", shard,
                     "K/N: only the takes i with i mod N = K (K from 0), for job arrays");
+  bool one_file_per_take = false;
+  batch->add_flag("--one-file-per-take", one_file_per_take,
+                  "every file a take of its own (default: a prop's BVH file joins the hand or "
+                  "body files of its folder with its frame count)");
   add_unit_option(*batch, batch_unit);
   add_detection_options(*batch, batch_detection);
   batch->footer(
-      "A take that fails gives an error line {\"file\": ..., \"error\": ...}; the others are\n"
-      "kept, and the exit code is 1.\n"
+      "A prop in a BVH file of its own (a mug, a ball) is one take with the BVH files of its\n"
+      "folder that have its frame count and rate (the hands), those whose names share the\n"
+      "longest beginning with its name. A take that fails gives an error line\n"
+      "{\"file\": ..., \"error\": ...}; the others are kept, and the exit code is 1.\n"
       "Examples:\n"
       "  stillpoint batch mocap/ -o results.jsonl --jobs 8\n"
       "  stillpoint batch mocap/ -o part$SLURM_ARRAY_TASK_ID.jsonl \\\n"
@@ -273,6 +279,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       }
       batch_options.settings = batch_detection.settings;
       batch_options.unit = unit_of(batch_unit);
+      batch_options.group_files = !one_file_per_take;
       if (!shard.empty()) {
         unsigned long k = 0, n = 0;
         char extra = 0;

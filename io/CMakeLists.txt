@@ -13,6 +13,7 @@ add_library(stillpoint_io STATIC
   gltf_stream.cpp
   html_report_writer.cpp
   report_summary.cpp
+  take_grouping.cpp
   take_loader.cpp
   take_summary_writer.cpp
 )

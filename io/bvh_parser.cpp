@@ -44,7 +44,8 @@ class Parser {
   Parser(std::string_view text, const std::string& path, std::size_t threads)
       : p_(text.data()), end_(text.data() + text.size()), path_(path), threads_(threads) {}
 
-  BvhFile parse() {
+  // The whole file, or with values = false its hierarchy and motion header only.
+  BvhFile parse(bool values = true) {
     BvhFile file;
     file.path = path_;
     check_not_binary();
@@ -60,6 +61,9 @@ class Parser {
     }
     parse_hierarchy(file);
     parse_motion_header(file);
+    if (!values) {
+      return file;
+    }
     if (!parse_values_in_parallel(file)) {
       parse_values(file);
     }
@@ -561,6 +565,23 @@ BvhFile parse_bvh(std::string_view text, const std::string& path, std::size_t th
 
 BvhFile read_bvh(const std::string& path, std::size_t threads) {
   return parse_bvh(file_bytes(path, "a BVH file"), path, threads);
+}
+
+BvhFile read_bvh_header(const std::string& path) {
+  constexpr std::size_t kPrefix = std::size_t{1} << 20;  // hierarchies are far smaller
+  std::string text = file_bytes(path, "a BVH file", kPrefix);
+  if (text.size() == kPrefix) {
+    // Up to the end of the 'Frame Time:' line, else the whole file.
+    const std::size_t motion = text.find("MOTION");
+    const std::size_t time = motion == std::string::npos ? motion : text.find("Time:", motion);
+    const std::size_t eol = time == std::string::npos ? time : text.find('\n', time);
+    if (eol == std::string::npos) {
+      text = file_bytes(path, "a BVH file");
+    } else {
+      text.resize(eol + 1);
+    }
+  }
+  return Parser(text, path, 1).parse(false);
 }
 
 }  // namespace stillpoint

@@ -9,7 +9,8 @@
 
 namespace stillpoint {
 
-std::string file_bytes(const std::string& path, const std::string& expected) {
+std::string file_bytes(const std::string& path, const std::string& expected,
+                       std::size_t max_bytes) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError(path, 0, "is a directory, expected " + expected);
@@ -24,9 +25,11 @@ std::string file_bytes(const std::string& path, const std::string& expected) {
     throw InputError(path, 0, "cannot read its size");
   }
   in.seekg(0, std::ios::beg);
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  in.read(bytes.data(), size);
-  if (in.gcount() != size) {
+  const std::streamoff wanted =
+      static_cast<std::size_t>(size) > max_bytes ? static_cast<std::streamoff>(max_bytes) : size;
+  std::string bytes(static_cast<std::size_t>(wanted), '\0');
+  in.read(bytes.data(), wanted);
+  if (in.gcount() != wanted) {
     throw InputError(path, 0, "cannot read the whole file");
   }
   return bytes;

@@ -30,14 +30,11 @@ std::string describe(std::size_t frames, double frame_time) {
   return s.str();
 }
 
-// Two frame times (seconds) are one clock when they snap to the same whole rate (files
-// written with different precision: 0.0083333 and 0.008333334 are both 120 fps) or agree to
-// 1e-6 (other rates, 29.97 fps say).
-bool same_rate(double a, double b) {
+}  // namespace
+
+bool same_frame_rate(double a, double b) {
   return fps_from_frame_time(a) == fps_from_frame_time(b) || std::abs(a - b) <= 1e-6 * a;
 }
-
-}  // namespace
 
 Take load_take(const std::vector<std::string>& paths, const LoadOptions& options) {
   if (paths.empty()) {
@@ -102,7 +99,7 @@ Take load_take(const std::vector<std::string>& paths, const LoadOptions& options
     if (f == 0) {
       take.frames = frames;
       take.frame_time = frame_time;
-    } else if (frames != take.frames || !same_rate(frame_time, take.frame_time)) {
+    } else if (frames != take.frames || !same_frame_rate(frame_time, take.frame_time)) {
       throw InputError(path, 0,
                        "has " + describe(frames, frame_time) + ", expected " +
                            describe(take.frames, take.frame_time) + " like " + paths[0] +

@@ -18,6 +18,11 @@ struct LoadOptions {
   std::size_t threads = 0;
 };
 
+// Whether two frame times (seconds) are one clock: they snap to the same whole rate (files
+// written with different precision: 0.0083333 and 0.008333334 are both 120 fps) or agree to
+// a relative 1e-6 (other rates, 29.97 fps say).
+bool same_frame_rate(double a, double b);
+
 // Reads every file (BVH: *.bvh; glTF: *.glb, *.gltf) and joins them into one take; a take
 // with a glTF file is in metres unless options.unit says otherwise. All files must have the same
 // frame count and frame rate (frame times that snap to the same whole rate, or differ by at

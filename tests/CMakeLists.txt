@@ -26,6 +26,7 @@ add_executable(stillpoint_tests
   io/text_format_test.cpp
   io/detection_writer_test.cpp
   io/bvh_kinematics_test.cpp
+  io/take_grouping_test.cpp
   io/take_loader_test.cpp
   io/decimal_test.cpp
   io/gltf_reader_test.cpp

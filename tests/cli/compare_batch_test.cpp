@@ -155,5 +155,26 @@ TEST(Batch, KeepsEveryGoodTakeAndNamesTheBrokenOne) {
   EXPECT_THROW(batch_takes({dir + "/missing"}, 0, 1), InputError);
 }
 
+TEST(Batch, APropFileAndTheHandsOfItsFolderAreOneTake) {
+  STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(shared);
+  const test::TempFile anchor("", "unused");
+  const std::string dir = std::filesystem::path(anchor.path()).parent_path().string();
+  for (const std::string& f : test::manipnet_mug_files(shared)) {
+    std::filesystem::copy_file(f, dir + "/" + std::filesystem::path(f).filename().string());
+  }
+  std::string out, err;
+  ASSERT_EQ(run_cli({"batch", dir}, &out, &err), kExitOk) << err;
+  const auto take = nlohmann::json::parse(out);  // one line
+  EXPECT_EQ(take["take"]["files"].size(), 3u);
+  std::size_t on_the_mug = 0;
+  for (const auto& c : take["constraints"]) {
+    on_the_mug += c["reference"] == "mug1";
+  }
+  EXPECT_GT(on_the_mug, 0u);
+  EXPECT_NE(err.find("1 takes, 1 ok"), std::string::npos) << err;
+  ASSERT_EQ(run_cli({"batch", dir, "--one-file-per-take"}, &out, &err), kExitOk) << err;
+  EXPECT_NE(err.find("3 takes, 3 ok"), std::string::npos) << err;
+}
+
 }  // namespace
 }  // namespace stillpoint

@@ -264,3 +264,43 @@ TEST(BvhParser, SlicedReadingGivesTheSameValuesAndErrors) {
 
 }  // namespace
 }  // namespace stillpoint
+
+namespace stillpoint {
+namespace {
+
+TEST(BvhHeader, ReadsTheHierarchyAndFrameCountWithoutTheMotion) {
+  // Over the header reader's first megabyte, with a defect past it.
+  std::string text = test::small_bvh();
+  text.replace(text.find("Frames: 2"), 9, "Frames: 100001");
+  for (int f = 0; f < 100000; ++f) {
+    text += "1.25 20 0 0 0 0 10 0 0\n";
+  }
+  text += "1 2 oops\n";
+  ASSERT_GT(text.size(), std::size_t{1} << 21);
+  const test::TempFile file(text);
+  const BvhFile header = read_bvh_header(file.path());
+  EXPECT_EQ(header.frames, 100001u);
+  EXPECT_DOUBLE_EQ(header.frame_time, 0.0333333);
+  ASSERT_EQ(header.joints.size(), 2u);
+  EXPECT_EQ(header.joints[1].name, "Knee");
+  EXPECT_EQ(header.channel_count, 9u);
+  EXPECT_TRUE(header.values.empty());
+  EXPECT_THROW(read_bvh(file.path()), InputError);  // the whole file has the defect
+  // A header the first megabyte does not end is read from the whole file.
+  std::string long_header = "HIERARCHY\n";
+  std::size_t roots = 0;
+  while (long_header.size() < (std::size_t{1} << 20) + 100) {
+    long_header += "ROOT R" + std::to_string(roots++) +
+                   "\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition Zposition\n}\n";
+  }
+  long_header += "MOTION\nFrames: 1\nFrame Time: 0.01\n";
+  const test::TempFile long_file(long_header);
+  const BvhFile many = read_bvh_header(long_file.path());
+  EXPECT_EQ(many.frames, 1u);
+  EXPECT_EQ(many.joints.size(), roots);
+  const test::TempFile broken("HIERARCHY\nROOT A\n{\n");
+  EXPECT_THROW(read_bvh_header(broken.path()), InputError);
+}
+
+}  // namespace
+}  // namespace stillpoint
