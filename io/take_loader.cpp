@@ -36,7 +36,38 @@ bool same_frame_rate(double a, double b) {
   return fps_from_frame_time(a) == fps_from_frame_time(b) || std::abs(a - b) <= 1e-6 * a;
 }
 
-Take load_take(const std::vector<std::string>& paths, const LoadOptions& options) {
+std::vector<std::string> take_files(const std::vector<std::string>& inputs) {
+  std::vector<std::string> paths;
+  for (const std::string& in : inputs) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(in, ec)) {
+      paths.push_back(in);
+      continue;
+    }
+    std::vector<std::string> inside;
+    for (auto it = std::filesystem::directory_iterator(in, ec);
+         !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
+      const std::string ext = lower_extension(it->path().string());
+      if (it->is_regular_file(ec) &&
+          (ext == ".bvh" || ext == ".c3d" || ext == ".glb" || ext == ".gltf")) {
+        inside.push_back(it->path().string());
+      }
+    }
+    if (ec) {
+      throw InputError(in, 0, "cannot list: " + ec.message());
+    }
+    if (inside.empty()) {
+      throw InputError(in, 0,
+                       "is a folder without .bvh, .c3d, .glb or .gltf files, expected a take");
+    }
+    std::sort(inside.begin(), inside.end());
+    paths.insert(paths.end(), inside.begin(), inside.end());
+  }
+  return paths;
+}
+
+Take load_take(const std::vector<std::string>& inputs, const LoadOptions& options) {
+  const std::vector<std::string> paths = take_files(inputs);
   if (paths.empty()) {
     throw InputError("(no file)", 0, "expected at least one take file");
   }
@@ -103,7 +134,10 @@ Take load_take(const std::vector<std::string>& paths, const LoadOptions& options
       throw InputError(path, 0,
                        "has " + describe(frames, frame_time) + ", expected " +
                            describe(take.frames, take.frame_time) + " like " + paths[0] +
-                           ": the files of one take share frame count and frame time");
+                           ": the files of one take share frame count and frame time" +
+                           (paths.size() != inputs.size() || paths[0] != inputs[0]
+                                ? std::string(" (a folder of several takes: stillpoint batch)")
+                                : std::string()));
     }
     take.files.push_back(path);
   }

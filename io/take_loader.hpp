@@ -32,6 +32,12 @@ bool same_frame_rate(double a, double b);
 // "#3"... Props are marked over the whole take (mark_props): an articulated object in a file
 // of its own (a laptop's base and screen) is a prop beside the hands or the body of the other
 // files. Throws InputError for unreadable or malformed files.
+// A folder among `paths` stands for the take files directly in it (.bvh, .c3d, .glb, .gltf),
+// in sorted order: ManipNet's folder per take holds the mug and the two hands.
 Take load_take(const std::vector<std::string>& paths, const LoadOptions& options = {});
+
+// `inputs` with each folder replaced by the take files directly in it, sorted. Throws
+// InputError for a folder that cannot be listed or holds none.
+std::vector<std::string> take_files(const std::vector<std::string>& inputs);
 
 }  // namespace stillpoint

@@ -1,5 +1,8 @@
 #include "io/take_loader.hpp"
 
+#include <filesystem>
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "io/bvh_test_text.hpp"
@@ -47,6 +50,33 @@ TEST(TakeLoader, SeveralFilesFormOneTakeAndClashingNamesTakeTheStem) {
   EXPECT_EQ(take.objects[4].file, 2u);
   EXPECT_TRUE(take.unit_guessed);
   EXPECT_FALSE(take.unit_reason.empty());
+}
+
+TEST(TakeLoader, AFolderIsTheTakeFilesInIt) {
+  const TempFile hand(small_bvh("WRIST"), "hand.bvh");
+  const std::string dir = std::filesystem::path(hand.path()).parent_path().string();
+  std::ofstream(dir + "/ball.bvh")
+      << "HIERARCHY\nROOT ball\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n"
+         " End Site\n {\n  OFFSET 0 0 0\n }\n}\nMOTION\nFrames: 2\nFrame Time: 0.0333333\n"
+         "0 0 0\n0 1 0\n";
+  std::ofstream(dir + "/notes.txt") << "not a take\n";
+  std::filesystem::create_directories(dir + "/inner");
+  std::ofstream(dir + "/inner/other.bvh") << "not read: folders are not searched\n";
+  const Take take = load_take({dir});
+  ASSERT_EQ(take.files.size(), 2u);
+  EXPECT_EQ(take.files[0], dir + "/ball.bvh");  // sorted
+  EXPECT_EQ(take.files[1], hand.path());
+  ASSERT_EQ(take.objects.size(), 3u);
+  EXPECT_TRUE(take.objects[0].prop);
+  EXPECT_EQ(load_take({dir + "/inner/.."}).objects.size(), 3u);  // by another name
+  std::filesystem::create_directories(dir + "/empty");
+  try {
+    load_take({dir + "/empty"});
+    FAIL() << "a folder without take files loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("empty: is a folder without .bvh"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(TakeLoader, AnArticulatedObjectInItsOwnFileIsAPropBesideTheHands) {
