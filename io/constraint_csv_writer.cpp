@@ -36,7 +36,7 @@ void write_constraints_csv(std::ostream& out, const Take& take,
                            const std::vector<Constraint>& constraints) {
   out << "object,reference,kind,start,end,start_time,end_time,duration,point_x,point_y,point_z,"
          "direction_x,direction_y,direction_z,local_point_x,local_point_y,local_point_z,"
-         "local_direction_x,local_direction_y,local_direction_z,max_drift\n";
+         "local_direction_x,local_direction_y,local_direction_z,max_drift,interpolated_frames\n";
   for (const Constraint& c : constraints) {
     const bool line = c.kind == ConstraintKind::line;
     out << field(take.objects[c.object].name) << ','
@@ -46,7 +46,8 @@ void write_constraints_csv(std::ostream& out, const Take& take,
         << number(static_cast<double>(c.end) / take.fps) << ','
         << number(static_cast<double>(c.end - c.start) / take.fps) << ',' << triple(c.point, true)
         << ',' << triple(c.direction, line) << ',' << triple(c.local_point, true) << ','
-        << triple(c.local_direction, line) << ',' << number(c.max_drift) << '\n';
+        << triple(c.local_direction, line) << ',' << number(c.max_drift) << ','
+        << interpolated_frames(take, c) << '\n';
   }
 }
 

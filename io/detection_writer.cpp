@@ -84,11 +84,7 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
     e["max_drift"] = c.max_drift;
     // Frames of the constraint on which the object's or the reference's pose was
     // interpolated, not measured (C3D gaps): only when there are any.
-    std::size_t interpolated = 0;
-    for (std::size_t f = c.start; f <= c.end; ++f) {
-      interpolated += take.objects[c.object].filled_at(f) ||
-                      (c.reference && take.objects[*c.reference].filled_at(f));
-    }
+    const std::size_t interpolated = interpolated_frames(take, c);
     if (interpolated > 0) {
       e["interpolated_frames"] = interpolated;
     }
@@ -188,6 +184,11 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
     append_padded(row, direction, 17, Align::left);
     row += ' ';
     append_double(row, c.max_drift, std::chars_format::general, 4, 8);
+    if (const std::size_t n = interpolated_frames(take, c); n > 0) {
+      row += "  (";
+      append_size(row, n, 0);
+      row += " interpolated)";
+    }
     row += '\n';
     out << row;
   }

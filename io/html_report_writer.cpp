@@ -56,12 +56,17 @@ std::string ref_name(const Take& take, const Constraint& c) {
   return c.reference ? take.objects[*c.reference].name : "world";
 }
 
+std::string interpolated_note(const Take& take, const Constraint& c) {
+  const std::size_t n = interpolated_frames(take, c);
+  return n > 0 ? ", " + std::to_string(n) + " frames interpolated" : std::string();
+}
+
 std::string details(const Take& take, const Constraint& c) {
   return take.objects[c.object].name + " / " + ref_name(take, c) + ": " +
          std::string(kind_name(c.kind)) + ", frames " + std::to_string(c.start) + "-" +
          std::to_string(c.end) + " (" + num(c.start / take.fps) + "-" + num(c.end / take.fps) +
          " s), point (" + num(c.point.x()) + ", " + num(c.point.y()) + ", " + num(c.point.z()) +
-         "), drift " + num(c.max_drift);
+         "), drift " + num(c.max_drift) + interpolated_note(take, c);
 }
 
 void timeline(std::ostream& out, const Take& take, const std::vector<Constraint>& cs) {

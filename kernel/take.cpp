@@ -120,4 +120,17 @@ std::vector<std::size_t> children_of(const Take& take, std::size_t index) {
   return out;
 }
 
+std::size_t interpolated_frames(const Take& take, const Constraint& c) {
+  const Object& object = take.objects[c.object];
+  const Object* reference = c.reference ? &take.objects[*c.reference] : nullptr;
+  if (object.filled.empty() && (reference == nullptr || reference->filled.empty())) {
+    return 0;
+  }
+  std::size_t n = 0;
+  for (std::size_t f = c.start; f <= c.end; ++f) {
+    n += object.filled_at(f) || (reference != nullptr && reference->filled_at(f));
+  }
+  return n;
+}
+
 }  // namespace stillpoint

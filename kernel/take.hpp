@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "kernel/constraint.hpp"
 #include "kernel/rigid_transform.hpp"
 #include "kernel/unit.hpp"
 
@@ -120,5 +121,9 @@ std::optional<std::size_t> find_object(const Take& take, std::string_view name);
 
 // Indices of the direct children of object `index`, in take order.
 std::vector<std::size_t> children_of(const Take& take, std::size_t index);
+
+// The frames of c on which the pose of its object or of its reference was interpolated, not
+// measured (Object::filled: C3D gaps).
+std::size_t interpolated_frames(const Take& take, const Constraint& c);
 
 }  // namespace stillpoint

@@ -1,5 +1,8 @@
 #include "io/detection_writer.hpp"
 
+#include "io/constraint_csv_writer.hpp"
+#include "io/html_report_writer.hpp"
+
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -57,6 +60,28 @@ TEST(DetectionWriter, JsonCountsTheInterpolatedFramesOfEachConstraint) {
   EXPECT_EQ(j["constraints"][0]["interpolated_frames"], 2);
   EXPECT_EQ(j["constraints"][1]["interpolated_frames"], 3);
   EXPECT_FALSE(j["constraints"][2].contains("interpolated_frames"));
+}
+
+TEST(DetectionWriter, TextCsvAndHtmlCountTheInterpolatedFramesToo) {
+  const Take take = markers();
+  const std::vector<Constraint> constraints = {constraint(0, 1, 1, 8),
+                                               constraint(1, std::nullopt, 0, 6)};
+  std::ostringstream text, csv, html;
+  write_detection_text(text, take, DetectionSettings{}, constraints, DetectionCounts{3, 0});
+  EXPECT_NE(text.str().find("  (3 interpolated)\n"), std::string::npos) << text.str();
+  EXPECT_EQ(text.str().find("interpolated)", text.str().find("(3 interpolated)") + 16),
+            std::string::npos);  // once: the other constraint has none
+  write_constraints_csv(csv, take, constraints);
+  std::istringstream rows(csv.str());
+  std::string header, first, second;
+  std::getline(rows, header);
+  std::getline(rows, first);
+  std::getline(rows, second);
+  EXPECT_EQ(header.substr(header.rfind(',') + 1), "interpolated_frames");
+  EXPECT_EQ(first.substr(first.rfind(',') + 1), "3");
+  EXPECT_EQ(second.substr(second.rfind(',') + 1), "0");
+  write_html_report(html, take, DetectionSettings{}, constraints, DetectionCounts{3, 0});
+  EXPECT_NE(html.str().find(", 3 frames interpolated"), std::string::npos);
 }
 
 }  // namespace
