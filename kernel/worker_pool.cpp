@@ -9,8 +9,33 @@
 #include <mutex>
 #include <thread>
 
+#ifdef __linux__
+#include <pthread.h>
+#include <sched.h>
+#endif
+
 namespace stillpoint {
 namespace {
+
+// Lets `t` run on every CPU the process may use but the one the calling thread is on, when
+// there are others. Linux wakes a sleeping thread on its waker's CPU when it can (the
+// waker's caches are warm), where it waits until the waker sleeps or is balanced away: timed
+// per slice of a parallel read, a woken worker began 0.1 to 1.7 ms late or not at all, the
+// caller doing the whole loop alone; kept off the caller's CPU, it began every time, 0.3 to
+// 0.7 ms in (docs/benchmarks.md). The caller itself stays free to move.
+void keep_off_this_cpu(std::thread& t) {
+#ifdef __linux__
+  cpu_set_t set;
+  const int here = sched_getcpu();
+  if (here >= 0 && sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 1 &&
+      CPU_ISSET(here, &set)) {
+    CPU_CLR(here, &set);
+    pthread_setaffinity_np(t.native_handle(), sizeof set, &set);  // a hint: failure is harmless
+  }
+#else
+  (void)t;
+#endif
+}
 
 // One task being run: the workers engaged in it count down as they return from it.
 struct Job {
@@ -67,6 +92,7 @@ class Pool {
       for (std::size_t i = count_.load(std::memory_order_relaxed); i < count; ++i) {
         auto w = std::make_unique<Worker>();
         w->thread = std::thread([raw = w.get()] { raw->loop(); });
+        keep_off_this_cpu(w->thread);
         workers_[i] = std::move(w);
         count_.store(i + 1, std::memory_order_release);
       }
