@@ -75,6 +75,7 @@ std::vector<Object> bvh_objects(const BvhFile& file, std::size_t file_index, std
     o.name = joint.name;
     o.parent = joint.parent;
     o.file = file_index;
+    o.world.resize(file.frames);
     o.fixed_offset = std::none_of(joint.channels.begin(), joint.channels.end(), [](BvhChannel c) {
       return c == BvhChannel::Xposition || c == BvhChannel::Yposition || c == BvhChannel::Zposition;
     });
@@ -93,8 +94,6 @@ std::vector<Object> bvh_objects(const BvhFile& file, std::size_t file_index, std
   constexpr std::size_t kBlocksPerThread = 8;
   const std::size_t workers = thread_count(threads, n * file.frames, kMinJointFrames);
   const std::size_t blocks = workers > 1 ? std::min(file.frames, kBlocksPerThread * workers) : 1;
-  // The poses' memory is first touched (and cleared by the kernel) on every thread.
-  parallel_for(n, workers, [&](std::size_t j) { objects[j].world.resize(file.frames); });
   parallel_for(blocks, workers, [&](std::size_t b) {
     const std::size_t first = file.frames * b / blocks;
     const std::size_t last = file.frames * (b + 1) / blocks;
