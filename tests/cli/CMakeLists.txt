@@ -92,3 +92,9 @@ cli_test(gltf_time_limit 1 ARGS info @INPUT@ INPUT "glTF" NAME input.glb
              STILLPOINT_GLTF_TIMEOUT=0.5
          ERR "input.glb: cannot read glTF: the reader took longer than 0.5 s on this file")
 cli_test(threads_option 0 ARGS detect --threads 1 ${take} OUT "cmu")
+# A folder is the take files in it; one without any is one line, exit 1.
+cli_test(folder_without_takes 1 ARGS detect ${CMAKE_CURRENT_SOURCE_DIR}
+         ERR "^stillpoint: error: [^\n]*tests/cli: is a folder without .bvh, .c3d, .glb or .gltf files, expected a take\n?$")
+cli_test(folder_of_one_take 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data OUT "frames:   994")
+cli_test(batch_one_file_per_take 0 ARGS batch --one-file-per-take ${take}
+         ERR "1 takes, 1 ok, 0 failed")
