@@ -16,21 +16,10 @@
 #include "io/input_error.hpp"
 #include "io/take_grouping.hpp"
 #include "io/take_loader.hpp"
-#include "kernel/ascii.hpp"
 #include "kernel/parallel_for.hpp"
 #include "merge/detect_constraints.hpp"
 
 namespace stillpoint {
-namespace {
-
-// A take file stillpoint reads (take_loader.hpp).
-bool is_take_file(const std::filesystem::path& p) {
-  const std::string ext = ascii_lower(p.extension().string());
-  return ext == ".bvh" || ext == ".c3d" || ext == ".glb" || ext == ".gltf";
-}
-
-}  // namespace
-
 std::vector<std::vector<std::string>> batch_takes(const std::vector<std::string>& inputs,
                                                   std::size_t shard, std::size_t shards,
                                                   bool group_files) {
@@ -40,7 +29,7 @@ std::vector<std::vector<std::string>> batch_takes(const std::vector<std::string>
     if (std::filesystem::is_directory(in, ec)) {
       for (auto it = std::filesystem::recursive_directory_iterator(in, ec);
            !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
-        if (it->is_regular_file(ec) && is_take_file(it->path())) {
+        if (it->is_regular_file(ec) && is_take_file(it->path().string())) {
           all.push_back(it->path().string());
         }
       }
@@ -145,8 +134,9 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err, bool 
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   char summary[256];
   std::snprintf(summary, sizeof summary,
-                "stillpoint batch: %zu takes, %zu ok, %zu failed, %zu constraints, %.2f s\n",
-                takes.size(), takes.size() - bad, bad, constraints, seconds);
+                "stillpoint batch: %zu take%s, %zu ok, %zu failed, %zu constraints, %.2f s\n",
+                takes.size(), takes.size() == 1 ? "" : "s", takes.size() - bad, bad, constraints,
+                seconds);
   err << summary;
   for (std::size_t i = 0; i < takes.size(); ++i) {
     if (!errors[i].empty()) {

@@ -32,6 +32,11 @@ std::string describe(std::size_t frames, double frame_time) {
 
 }  // namespace
 
+bool is_take_file(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".bvh" || ext == ".c3d" || ext == ".glb" || ext == ".gltf";
+}
+
 bool same_frame_rate(double a, double b) {
   return fps_from_frame_time(a) == fps_from_frame_time(b) || std::abs(a - b) <= 1e-6 * a;
 }
@@ -47,9 +52,7 @@ std::vector<std::string> take_files(const std::vector<std::string>& inputs) {
     std::vector<std::string> inside;
     for (auto it = std::filesystem::directory_iterator(in, ec);
          !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
-      const std::string ext = lower_extension(it->path().string());
-      if (it->is_regular_file(ec) &&
-          (ext == ".bvh" || ext == ".c3d" || ext == ".glb" || ext == ".gltf")) {
+      if (it->is_regular_file(ec) && is_take_file(it->path().string())) {
         inside.push_back(it->path().string());
       }
     }

@@ -18,6 +18,10 @@ struct LoadOptions {
   std::size_t threads = 0;
 };
 
+// Whether `path` names a file load_take reads, by its extension (.bvh, .c3d, .glb, .gltf,
+// in any case).
+bool is_take_file(const std::string& path);
+
 // Whether two frame times (seconds) are one clock: they snap to the same whole rate (files
 // written with different precision: 0.0083333 and 0.008333334 are both 120 fps) or agree to
 // a relative 1e-6 (other rates, 29.97 fps say).

@@ -97,4 +97,4 @@ cli_test(folder_without_takes 1 ARGS detect ${CMAKE_CURRENT_SOURCE_DIR}
          ERR "^stillpoint: error: [^\n]*tests/cli: is a folder without .bvh, .c3d, .glb or .gltf files, expected a take\n?$")
 cli_test(folder_of_one_take 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data OUT "frames:   994")
 cli_test(batch_one_file_per_take 0 ARGS batch --one-file-per-take ${take}
-         ERR "1 takes, 1 ok, 0 failed")
+         ERR "1 take, 1 ok, 0 failed")

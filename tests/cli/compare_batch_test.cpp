@@ -171,7 +171,7 @@ TEST(Batch, APropFileAndTheHandsOfItsFolderAreOneTake) {
     on_the_mug += c["reference"] == "mug1";
   }
   EXPECT_GT(on_the_mug, 0u);
-  EXPECT_NE(err.find("1 takes, 1 ok"), std::string::npos) << err;
+  EXPECT_NE(err.find("1 take, 1 ok"), std::string::npos) << err;
   ASSERT_EQ(run_cli({"batch", dir, "--one-file-per-take"}, &out, &err), kExitOk) << err;
   EXPECT_NE(err.find("3 takes, 3 ok"), std::string::npos) << err;
 }
