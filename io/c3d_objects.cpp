@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -79,6 +81,82 @@ std::optional<double> distance_spread(const C3dFile& file, std::size_t i, std::s
     x = std::abs(x - middle);
   }
   return nth_smallest(d, (d.size() - 1) * 99 / 100);
+}
+
+// The members of a marker group to leave out so that the others keep their distances within
+// `limit` (distance_spread): none when all do; the fewest found by dropping, one at a time,
+// the marker with the most loose distances (on ties, the largest sum of spreads), at most a
+// quarter of the group (a box with a marker that came loose, or one mislabelled for a few
+// frames, stays a rigid body). Every member when no three-quarters of the group, and at least
+// three, hold together: markers on skin.
+std::vector<std::size_t> loose_markers(const C3dFile& file, const std::vector<std::size_t>& members,
+                                       double limit) {
+  const std::size_t m = members.size();
+  const std::size_t droppable = m / 4;
+  if (m < 3) {
+    return members;
+  }
+  std::vector<double> spreads(m * m, -1.0);  // < 0: not measured yet
+  const auto spread = [&](std::size_t a, std::size_t b) {
+    double& v = spreads[a * m + b];
+    if (v < 0.0) {
+      const std::optional<double> s = distance_spread(file, members[a], members[b]);
+      v = spreads[b * m + a] = s ? *s : INFINITY;
+    }
+    return v;
+  };
+  // A marker kept has loose distances to dropped markers only, at most `droppable` of them:
+  // more than `droppable` markers with more is markers on skin (decided after a few rows).
+  std::size_t must_drop = 0;
+  for (std::size_t a = 0; a < m && must_drop <= droppable; ++a) {
+    std::size_t loose = 0;
+    for (std::size_t b = 0; b < m && loose <= droppable; ++b) {
+      loose += b != a && !(spread(a, b) <= limit);
+    }
+    must_drop += loose > droppable;
+  }
+  if (must_drop > droppable) {
+    return members;
+  }
+  std::vector<std::size_t> degree(m, 0);
+  std::vector<double> total(m, 0.0);  // the sum of a marker's spreads, for ties
+  std::size_t pairs = 0;
+  for (std::size_t a = 0; a < m; ++a) {
+    for (std::size_t b = a + 1; b < m; ++b) {
+      const double v = spread(a, b);
+      total[a] += v;
+      total[b] += v;
+      if (!(v <= limit)) {
+        ++degree[a];
+        ++degree[b];
+        ++pairs;
+      }
+    }
+  }
+  std::vector<std::size_t> out;
+  std::vector<char> dropped(m, 0);
+  while (pairs > 0) {
+    if (out.size() == droppable) {
+      return members;
+    }
+    std::size_t worst = 0;
+    for (std::size_t a = 1; a < m; ++a) {
+      if (!dropped[a] && (dropped[worst] || std::make_pair(degree[a], total[a]) >
+                                                std::make_pair(degree[worst], total[worst]))) {
+        worst = a;
+      }
+    }
+    dropped[worst] = 1;
+    out.push_back(members[worst]);
+    for (std::size_t b = 0; b < m; ++b) {
+      if (!dropped[b] && !(spread(worst, b) <= limit)) {
+        --degree[b];
+        --pairs;
+      }
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 Eigen::Vector3d centroid(const std::vector<Eigen::Vector3d>& points) {
@@ -361,18 +439,21 @@ std::vector<Object> c3d_objects(const C3dFile& file, std::size_t file_index,
       add(std::move(*part.segment), part.name);
       continue;
     }
-    const std::vector<std::size_t>& members = part.members;
-    bool rigid = part.named_group && members.size() >= 3;
-    for (std::size_t a = 0; rigid && a < members.size(); ++a) {
-      for (std::size_t b = a + 1; rigid && b < members.size(); ++b) {
-        const std::optional<double> s = distance_spread(file, members[a], members[b]);
-        rigid = s && *s <= spread_limit;
-      }
+    std::vector<std::size_t> members = part.members;
+    std::vector<std::size_t> loose;  // members left out of the group's rigid body
+    if (part.named_group) {
+      loose = loose_markers(file, members, spread_limit);
     }
-    if (rigid) {
-      if (std::optional<Object> o = cluster_object(file, members)) {
+    const auto is_loose = [&](std::size_t m) {
+      return std::find(loose.begin(), loose.end(), m) != loose.end();
+    };
+    std::vector<std::size_t> rigid;
+    std::copy_if(members.begin(), members.end(), std::back_inserter(rigid),
+                 [&](std::size_t m) { return !is_loose(m); });
+    if (part.named_group && rigid.size() >= 3) {
+      if (std::optional<Object> o = cluster_object(file, rigid)) {
         add(std::move(*o), part.name);
-        continue;
+        members = loose;
       }
     }
     for (const std::size_t m : members) {

@@ -18,7 +18,9 @@ constexpr double kRigidClusterSpread = 0.005;
 // - the markers of one group (labels "group:marker", Vicon's subject prefix; without a colon,
 //   labels that differ only in a trailing number or last "_part": "Box_1", "Box_2") whose distances
 //   stay fixed within kRigidClusterSpread (converted with metres_per_unit), at least three
-//   not on one line, form one rigid object named after the group, a prop: its pose is the
+//   not on one line, form one rigid object named after the group, a prop (when up to a
+//   quarter of the group's markers do not keep their distances, a marker come loose, the
+//   others do, and the loose ones are markers of their own): its pose is the
 //   least-squares rigid motion (Kabsch) of its markers from their positions on the first
 //   frame where all are seen, its origin their centroid there, its zone their positions;
 // - every other marker is an object of its own, not a prop, without orientation (identity

@@ -97,9 +97,11 @@ TEST(C3dObjects, RigidClustersSegmentsAndMarkers) {
 
 TEST(C3dObjects, MarkersOnSkinAreNoCluster) {
   C3dFile file = scene(6);
-  // Marker b slides 20 mm from the others: the group is no rigid body.
+  // Markers b and d slide 20 mm from the others, each its own way: half the group moves, so
+  // it is no rigid body.
   for (std::size_t i = 0; i < file.frames; ++i) {
     file.positions[3 * (i * file.points() + 1) + 1] += 4.0 * static_cast<double>(i);
+    file.positions[3 * (i * file.points() + 3) + 0] += 4.0 * static_cast<double>(i);
   }
   const std::vector<Object> objects = c3d_objects(file, 0, 0.001);
   ASSERT_EQ(objects.size(), 6u);
@@ -107,6 +109,32 @@ TEST(C3dObjects, MarkersOnSkinAreNoCluster) {
   EXPECT_FALSE(objects[0].prop);
   // The limit is physical: in a file in micrometres the same slide is 20 um, a rigid body.
   EXPECT_EQ(c3d_objects(file, 0, 1e-6).size(), 3u);
+}
+
+TEST(C3dObjects, AMarkerComeLooseLeavesTheRestOfTheBox) {
+  C3dFile file = scene(6);
+  // Marker b slides 20 mm from the others: the box is a, c and d, b a marker of its own.
+  for (std::size_t i = 0; i < file.frames; ++i) {
+    file.positions[3 * (i * file.points() + 1) + 1] += 4.0 * static_cast<double>(i);
+  }
+  const std::vector<Object> objects = c3d_objects(file, 0, 0.001);
+  ASSERT_EQ(objects.size(), 4u);
+  EXPECT_EQ(objects[0].name, "box");
+  EXPECT_TRUE(objects[0].prop);
+  EXPECT_EQ(objects[0].zone.size(), 4u);  // the centroid and three markers
+  // On frame 3 only a and c are seen (d is not): the pose there is interpolated.
+  EXPECT_EQ(objects[0].filled, (std::vector<char>{0, 0, 0, 1, 0, 0}));
+  for (std::size_t i = 0; i < file.frames; ++i) {
+    if (i == 3) {
+      continue;
+    }
+    EXPECT_LT(
+        (objects[0].world[i].apply(objects[0].zone[1]) - Eigen::Vector3d(file.at(i, 0))).norm(),
+        1e-9);
+  }
+  EXPECT_EQ(objects[1].name, "box:b");
+  EXPECT_FALSE(objects[1].prop);
+  EXPECT_EQ(objects[2].name, "Sub:WRIST");
 }
 
 TEST(C3dObjects, ClustersWithoutASubjectPrefixAreFoundByTheirLabelsStem) {
