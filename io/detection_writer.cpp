@@ -96,6 +96,15 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
                   {"elementary", counts.elementary},
                   {"constraints", constraints.size()},
                   {"by_kind", by_kind}};
+  const ReportSummary summary = summarize(take, constraints);
+  if (!summary.props.empty()) {
+    nlohmann::ordered_json props = nlohmann::ordered_json::array();
+    for (const PropSummary& p : summary.props) {
+      props.push_back(
+          {{"prop", p.prop}, {"moving_frames", p.moving_frames}, {"held_frames", p.held_frames}});
+    }
+    j["summary"]["props"] = std::move(props);
+  }
   out << j.dump() << '\n';
 }
 
@@ -203,6 +212,16 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
     std::snprintf(line, sizeof line, "footprints %-24s %3zu (%zu frames, %.1f %% of the take)\n",
                   f.foot.c_str(), f.footprints, f.frames,
                   100.0 * static_cast<double>(f.frames) / static_cast<double>(take.frames));
+    out << line;
+  }
+  for (const PropSummary& p : s.props) {
+    std::snprintf(line, sizeof line,
+                  "prop       %-24s moves on %zu frames, %zu of them (%.1f %%) with a constraint "
+                  "against another object\n",
+                  p.prop.c_str(), p.moving_frames, p.held_frames,
+                  p.moving_frames == 0 ? 0.0
+                                       : 100.0 * static_cast<double>(p.held_frames) /
+                                             static_cast<double>(p.moving_frames));
     out << line;
   }
   out << "geometry in file units; point and direction in the reference's coordinates\n";

@@ -259,6 +259,11 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
     out << "<tr><th>footprints " << escape(f.foot) << "</th><td>" << f.footprints << " ("
         << f.frames << " frames)</td></tr>\n";
   }
+  for (const PropSummary& p : s.props) {
+    out << "<tr><th>prop " << escape(p.prop) << "</th><td>moves on " << p.moving_frames
+        << " frames, " << p.held_frames << " of them with a constraint against another object"
+        << "</td></tr>\n";
+  }
   out << "</table>\n<h2>Timeline</h2>\n<p class=\"key\"><span style=\"background:"
       << colour(ConstraintKind::rigid)
       << "\"></span>rigid<span style=\"background:" << colour(ConstraintKind::line)

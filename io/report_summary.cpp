@@ -2,6 +2,7 @@
 #include "kernel/ascii.hpp"
 
 #include <algorithm>
+#include <optional>
 
 namespace stillpoint {
 namespace {
@@ -85,6 +86,27 @@ ReportSummary summarize(const Take& take, const std::vector<Constraint>& constra
       foot.footprints += covered[i] && (i == 0 || !covered[i - 1]);
     }
     s.feet.push_back(foot);
+  }
+  for (std::size_t p = 0; p < take.objects.size(); ++p) {
+    if (!take.objects[p].prop) {
+      continue;
+    }
+    std::vector<char> still(take.frames, 0), held(take.frames, 0);
+    for (const Constraint& c : constraints) {
+      const bool world = c.object == p && !c.reference;
+      const std::optional<std::size_t> other =
+          c.object == p ? c.reference : (c.reference == p ? std::optional(c.object) : std::nullopt);
+      const bool holder = other && !take.objects[*other].prop;
+      for (std::size_t i = c.start; (world || holder) && i <= c.end; ++i) {
+        (world ? still : held)[i] = 1;
+      }
+    }
+    PropSummary prop{take.objects[p].name, p, 0, 0};
+    for (std::size_t i = 0; i < take.frames; ++i) {
+      prop.moving_frames += !still[i];
+      prop.held_frames += !still[i] && held[i];
+    }
+    s.props.push_back(prop);
   }
   return s;
 }

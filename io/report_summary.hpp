@@ -17,16 +17,28 @@ struct FootSummary {
   std::size_t frames = 0;      // frames covered by them
 };
 
+struct PropSummary {
+  std::string prop;
+  std::size_t object = 0;  // its index in Take::objects
+  // Frames no constraint against the world covers: the prop moves (or creeps).
+  std::size_t moving_frames = 0;
+  // Of those, the frames covered by a constraint between the prop and an object that is no
+  // prop (a hand holding it, either way round).
+  std::size_t held_frames = 0;
+};
+
 struct ReportSummary {
   std::size_t rigid = 0;
   std::size_t line = 0;
   std::size_t point = 0;
-  std::vector<FootSummary> feet;  // in take order
+  std::vector<FootSummary> feet;   // in take order
+  std::vector<PropSummary> props;  // in take order
 };
 
 // Feet are the objects whose name contains "foot" or "ankle" (any case) and whose parent's
 // does not; a foot's segments are it and everything under it (toes). A footprint is a
-// maximal run of frames covered by world constraints on those segments.
+// maximal run of frames covered by world constraints on those segments. Props are the
+// objects marked prop.
 ReportSummary summarize(const Take& take, const std::vector<Constraint>& constraints);
 
 // Whether `name` names a foot segment (foot, ankle or toe, any case).

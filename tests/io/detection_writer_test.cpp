@@ -62,6 +62,39 @@ TEST(DetectionWriter, JsonCountsTheInterpolatedFramesOfEachConstraint) {
   EXPECT_FALSE(j["constraints"][2].contains("interpolated_frames"));
 }
 
+TEST(DetectionWriter, SummariesSayHowMuchOfAPropsMotionIsHeld) {
+  const Take take = markers();  // object 1 is a prop
+  const std::vector<Constraint> constraints = {
+      constraint(1, std::nullopt, 0, 3),  // the prop still: frames 4-9 it moves
+      constraint(0, 1, 2, 7),             // the hand against it: 4-7 of those
+  };
+  std::ostringstream json, text, html;
+  write_detection_json(json, take, DetectionSettings{}, constraints, DetectionCounts{3, 0});
+  const nlohmann::json props = nlohmann::json::parse(json.str())["summary"]["props"];
+  ASSERT_EQ(props.size(), 1u);
+  EXPECT_EQ(props[0]["prop"], take.objects[1].name);
+  EXPECT_EQ(props[0]["moving_frames"], 6);
+  EXPECT_EQ(props[0]["held_frames"], 4);
+  write_detection_text(text, take, DetectionSettings{}, constraints, DetectionCounts{3, 0});
+  EXPECT_NE(text.str().find("moves on 6 frames, 4 of them (66.7 %) with a constraint"),
+            std::string::npos)
+      << text.str();
+  write_html_report(html, take, DetectionSettings{}, constraints, DetectionCounts{3, 0});
+  EXPECT_NE(html.str().find("moves on 6 frames, 4 of them"), std::string::npos);
+  // The other way round, hand as the reference, counts the same; a take without props says
+  // nothing of them.
+  const std::vector<Constraint> reversed = {constraint(1, std::nullopt, 0, 3),
+                                            constraint(1, 0, 2, 7)};
+  std::ostringstream again;
+  write_detection_json(again, take, DetectionSettings{}, reversed, DetectionCounts{3, 0});
+  EXPECT_EQ(nlohmann::json::parse(again.str())["summary"]["props"][0]["held_frames"], 4);
+  Take no_props = take;
+  no_props.objects[1].prop = false;
+  std::ostringstream none;
+  write_detection_json(none, no_props, DetectionSettings{}, constraints, DetectionCounts{3, 0});
+  EXPECT_FALSE(nlohmann::json::parse(none.str())["summary"].contains("props"));
+}
+
 TEST(DetectionWriter, TextCsvAndHtmlCountTheInterpolatedFramesToo) {
   const Take take = markers();
   const std::vector<Constraint> constraints = {constraint(0, 1, 1, 8),
