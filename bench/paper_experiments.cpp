@@ -72,7 +72,8 @@ std::size_t stances(const Take& t, std::size_t j) {
 void report(const std::string& out_dir, const std::string& name, const Take& take,
             const DetectionSettings& s, const Detection& d) {
   std::ofstream html(out_dir + "/" + name + ".html");
-  write_html_report(html, take, s, d.constraints, {d.pairs, d.elementary});
+  write_html_report(html, take, s, d.constraints,
+                    {d.pairs, d.elementary, d.prop_examined_with_holder});
 }
 
 std::string feet(const Take& take, const Detection& d) {

@@ -34,7 +34,8 @@ const Detected& detected() {
 template <class Write>
 void write_report(benchmark::State& state, const Write& write) {
   const Detected& d = detected();
-  const DetectionCounts counts{d.detection.pairs, d.detection.elementary};
+  const DetectionCounts counts{d.detection.pairs, d.detection.elementary,
+                               d.detection.prop_examined_with_holder};
   std::size_t bytes = 0;
   for (auto _ : state) {
     std::ostringstream out;

@@ -96,12 +96,15 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
                   {"elementary", counts.elementary},
                   {"constraints", constraints.size()},
                   {"by_kind", by_kind}};
-  const ReportSummary summary = summarize(take, constraints);
+  const ReportSummary summary = summarize(take, constraints, counts.prop_examined_with_holder);
   if (!summary.props.empty()) {
     nlohmann::ordered_json props = nlohmann::ordered_json::array();
     for (const PropSummary& p : summary.props) {
-      props.push_back(
-          {{"prop", p.prop}, {"moving_frames", p.moving_frames}, {"held_frames", p.held_frames}});
+      nlohmann::ordered_json e{{"prop", p.prop}, {"moving_frames", p.moving_frames}};
+      if (p.held_examined) {
+        e["held_frames"] = p.held_frames;
+      }
+      props.push_back(std::move(e));
     }
     j["summary"]["props"] = std::move(props);
   }
@@ -202,7 +205,7 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
     out << row;
   }
 
-  const ReportSummary s = summarize(take, constraints);
+  const ReportSummary s = summarize(take, constraints, counts.prop_examined_with_holder);
   std::snprintf(line, sizeof line,
                 "\nsummary   %zu constraints: %zu rigid, %zu line, %zu point; %zu pairs, %zu "
                 "elementary\n",
@@ -215,13 +218,19 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
     out << line;
   }
   for (const PropSummary& p : s.props) {
-    std::snprintf(line, sizeof line,
-                  "prop       %-24s moves on %zu frames, %zu of them (%.1f %%) with a constraint "
-                  "against another object\n",
-                  p.prop.c_str(), p.moving_frames, p.held_frames,
-                  p.moving_frames == 0 ? 0.0
-                                       : 100.0 * static_cast<double>(p.held_frames) /
-                                             static_cast<double>(p.moving_frames));
+    if (p.held_examined) {
+      std::snprintf(line, sizeof line,
+                    "prop       %-24s moves on %zu frames, %zu of them (%.1f %%) with a "
+                    "constraint against another object\n",
+                    p.prop.c_str(), p.moving_frames, p.held_frames,
+                    p.moving_frames == 0 ? 0.0
+                                         : 100.0 * static_cast<double>(p.held_frames) /
+                                               static_cast<double>(p.moving_frames));
+    } else {
+      std::snprintf(line, sizeof line,
+                    "prop       %-24s moves on %zu frames (not examined against other objects)\n",
+                    p.prop.c_str(), p.moving_frames);
+    }
     out << line;
   }
   out << "geometry in file units; point and direction in the reference's coordinates\n";

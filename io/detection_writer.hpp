@@ -14,6 +14,9 @@ namespace stillpoint {
 struct DetectionCounts {
   std::size_t pairs = 0;       // (object, reference) pairs examined
   std::size_t elementary = 0;  // elementary constraints over all steps and pairs
+  // Per object, 1 for a prop examined against an object that is no prop (Detection's
+  // prop_examined_with_holder); empty: every prop was.
+  std::vector<char> prop_examined_with_holder;
 };
 
 // {"schema": "stillpoint/1", "take": {...}, "parameters": {...}, "constraints": [...],

@@ -218,7 +218,7 @@ void foot_charts(std::ostream& out, const Take& take, const std::vector<Constrai
 
 void write_html_report(std::ostream& out, const Take& take, const DetectionSettings& settings,
                        const std::vector<Constraint>& constraints, const DetectionCounts& counts) {
-  const ReportSummary s = summarize(take, constraints);
+  const ReportSummary s = summarize(take, constraints, counts.prop_examined_with_holder);
   std::string title;
   for (const std::string& f : take.files) {
     title += (title.empty() ? "" : ", ") + f;
@@ -261,8 +261,13 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
   }
   for (const PropSummary& p : s.props) {
     out << "<tr><th>prop " << escape(p.prop) << "</th><td>moves on " << p.moving_frames
-        << " frames, " << p.held_frames << " of them with a constraint against another object"
-        << "</td></tr>\n";
+        << " frames, ";
+    if (p.held_examined) {
+      out << p.held_frames << " of them with a constraint against another object";
+    } else {
+      out << "not examined against other objects";
+    }
+    out << "</td></tr>\n";
   }
   out << "</table>\n<h2>Timeline</h2>\n<p class=\"key\"><span style=\"background:"
       << colour(ConstraintKind::rigid)

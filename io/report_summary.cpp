@@ -60,7 +60,8 @@ Eigen::Vector3d up_axis(const Take& take) {
   return up;
 }
 
-ReportSummary summarize(const Take& take, const std::vector<Constraint>& constraints) {
+ReportSummary summarize(const Take& take, const std::vector<Constraint>& constraints,
+                        const std::vector<char>& prop_examined_with_holder) {
   ReportSummary s;
   for (const Constraint& c : constraints) {
     (c.kind == ConstraintKind::rigid  ? s.rigid
@@ -101,7 +102,8 @@ ReportSummary summarize(const Take& take, const std::vector<Constraint>& constra
         (world ? still : held)[i] = 1;
       }
     }
-    PropSummary prop{take.objects[p].name, p, 0, 0};
+    PropSummary prop{take.objects[p].name, p, 0, 0, true};
+    prop.held_examined = prop_examined_with_holder.empty() || prop_examined_with_holder.at(p) != 0;
     for (std::size_t i = 0; i < take.frames; ++i) {
       prop.moving_frames += !still[i];
       prop.held_frames += !still[i] && held[i];

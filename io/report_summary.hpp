@@ -23,8 +23,9 @@ struct PropSummary {
   // Frames no constraint against the world covers: the prop moves (or creeps).
   std::size_t moving_frames = 0;
   // Of those, the frames covered by a constraint between the prop and an object that is no
-  // prop (a hand holding it, either way round).
+  // prop (a hand holding it, either way round); false when no such pair was examined.
   std::size_t held_frames = 0;
+  bool held_examined = true;
 };
 
 struct ReportSummary {
@@ -38,8 +39,10 @@ struct ReportSummary {
 // Feet are the objects whose name contains "foot" or "ankle" (any case) and whose parent's
 // does not; a foot's segments are it and everything under it (toes). A footprint is a
 // maximal run of frames covered by world constraints on those segments. Props are the
-// objects marked prop.
-ReportSummary summarize(const Take& take, const std::vector<Constraint>& constraints);
+// objects marked prop; `prop_examined_with_holder` (per object, empty: all) says which were
+// examined against an object that is no prop.
+ReportSummary summarize(const Take& take, const std::vector<Constraint>& constraints,
+                        const std::vector<char>& prop_examined_with_holder = {});
 
 // Whether `name` names a foot segment (foot, ankle or toe, any case).
 bool is_foot_name(const std::string& name);

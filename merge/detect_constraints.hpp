@@ -15,7 +15,10 @@ struct Detection {
   std::vector<Constraint> constraints;  // by object, then world before objects, then start
   std::size_t pairs = 0;                // (object, reference) pairs examined
   std::size_t elementary = 0;           // elementary constraints found over all steps
-  PairTolerances tolerances;            // the settings in the take's unit and frame rate
+  // Per object: 1 for a prop examined against some object that is no prop (either way
+  // round), which could have held it.
+  std::vector<char> prop_examined_with_holder;
+  PairTolerances tolerances;  // the settings in the take's unit and frame rate
 };
 
 // The tolerances of `settings` for `take`: speeds times the frame time, lengths divided by

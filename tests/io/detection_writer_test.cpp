@@ -54,7 +54,7 @@ TEST(DetectionWriter, JsonCountsTheInterpolatedFramesOfEachConstraint) {
       constraint(1, std::nullopt, 0, 6),  // none: no field
   };
   std::ostringstream out;
-  write_detection_json(out, take, DetectionSettings{}, constraints, DetectionCounts{3, 0});
+  write_detection_json(out, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
   const nlohmann::json j = nlohmann::json::parse(out.str());
   ASSERT_EQ(j["constraints"].size(), 3u);
   EXPECT_EQ(j["constraints"][0]["interpolated_frames"], 2);
@@ -69,29 +69,38 @@ TEST(DetectionWriter, SummariesSayHowMuchOfAPropsMotionIsHeld) {
       constraint(0, 1, 2, 7),             // the hand against it: 4-7 of those
   };
   std::ostringstream json, text, html;
-  write_detection_json(json, take, DetectionSettings{}, constraints, DetectionCounts{3, 0});
+  write_detection_json(json, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
   const nlohmann::json props = nlohmann::json::parse(json.str())["summary"]["props"];
   ASSERT_EQ(props.size(), 1u);
   EXPECT_EQ(props[0]["prop"], take.objects[1].name);
   EXPECT_EQ(props[0]["moving_frames"], 6);
   EXPECT_EQ(props[0]["held_frames"], 4);
-  write_detection_text(text, take, DetectionSettings{}, constraints, DetectionCounts{3, 0});
+  write_detection_text(text, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
   EXPECT_NE(text.str().find("moves on 6 frames, 4 of them (66.7 %) with a constraint"),
             std::string::npos)
       << text.str();
-  write_html_report(html, take, DetectionSettings{}, constraints, DetectionCounts{3, 0});
+  write_html_report(html, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
   EXPECT_NE(html.str().find("moves on 6 frames, 4 of them"), std::string::npos);
   // The other way round, hand as the reference, counts the same; a take without props says
   // nothing of them.
   const std::vector<Constraint> reversed = {constraint(1, std::nullopt, 0, 3),
                                             constraint(1, 0, 2, 7)};
   std::ostringstream again;
-  write_detection_json(again, take, DetectionSettings{}, reversed, DetectionCounts{3, 0});
+  write_detection_json(again, take, DetectionSettings{}, reversed, DetectionCounts{3, 0, {}});
   EXPECT_EQ(nlohmann::json::parse(again.str())["summary"]["props"][0]["held_frames"], 4);
+  // Props not examined against other objects (--references world) say so instead.
+  DetectionCounts world_only{3, 0, {0, 0}};
+  std::ostringstream unexamined, unexamined_text;
+  write_detection_json(unexamined, take, DetectionSettings{}, reversed, world_only);
+  EXPECT_FALSE(
+      nlohmann::json::parse(unexamined.str())["summary"]["props"][0].contains("held_frames"));
+  write_detection_text(unexamined_text, take, DetectionSettings{}, reversed, world_only);
+  EXPECT_NE(unexamined_text.str().find("moves on 6 frames (not examined against other objects)"),
+            std::string::npos);
   Take no_props = take;
   no_props.objects[1].prop = false;
   std::ostringstream none;
-  write_detection_json(none, no_props, DetectionSettings{}, constraints, DetectionCounts{3, 0});
+  write_detection_json(none, no_props, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
   EXPECT_FALSE(nlohmann::json::parse(none.str())["summary"].contains("props"));
 }
 
@@ -100,7 +109,7 @@ TEST(DetectionWriter, TextCsvAndHtmlCountTheInterpolatedFramesToo) {
   const std::vector<Constraint> constraints = {constraint(0, 1, 1, 8),
                                                constraint(1, std::nullopt, 0, 6)};
   std::ostringstream text, csv, html;
-  write_detection_text(text, take, DetectionSettings{}, constraints, DetectionCounts{3, 0});
+  write_detection_text(text, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
   EXPECT_NE(text.str().find("  (3 interpolated)\n"), std::string::npos) << text.str();
   EXPECT_EQ(text.str().find("interpolated)", text.str().find("(3 interpolated)") + 16),
             std::string::npos);  // once: the other constraint has none
@@ -113,7 +122,7 @@ TEST(DetectionWriter, TextCsvAndHtmlCountTheInterpolatedFramesToo) {
   EXPECT_EQ(header.substr(header.rfind(',') + 1), "interpolated_frames");
   EXPECT_EQ(first.substr(first.rfind(',') + 1), "3");
   EXPECT_EQ(second.substr(second.rfind(',') + 1), "0");
-  write_html_report(html, take, DetectionSettings{}, constraints, DetectionCounts{3, 0});
+  write_html_report(html, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
   EXPECT_NE(html.str().find(", 3 frames interpolated"), std::string::npos);
 }
 
