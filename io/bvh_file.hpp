@@ -53,8 +53,9 @@ BvhFile parse_bvh(std::string_view text, const std::string& path, std::size_t th
 BvhFile read_bvh(const std::string& path, std::size_t threads = 0);
 
 // The hierarchy, frame count and frame time of a BVH file, without its motion data (values
-// empty; reads about the header's bytes only). Throws InputError as read_bvh does for a
-// malformed header; defects of the motion data are not seen.
+// empty; reads the first 64 KiB, or the whole file when its header is longer). Throws
+// InputError as read_bvh does for a malformed header; defects of the motion data are not
+// seen.
 BvhFile read_bvh_header(const std::string& path);
 
 }  // namespace stillpoint

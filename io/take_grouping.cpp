@@ -8,6 +8,7 @@
 #include "io/bvh_file.hpp"
 #include "io/take_loader.hpp"
 #include "kernel/ascii.hpp"
+#include "kernel/parallel_for.hpp"
 #include "kernel/take.hpp"
 
 namespace stillpoint {
@@ -65,11 +66,9 @@ std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i) {
 }  // namespace
 
 std::vector<std::vector<std::string>> group_take_files(const std::vector<std::string>& paths) {
-  std::vector<FileHeader> headers;
-  headers.reserve(paths.size());
-  for (const std::string& p : paths) {
-    headers.push_back(header_of(p));
-  }
+  // Read side by side: a batch over thousands of files reads all their headers first.
+  std::vector<FileHeader> headers(paths.size());
+  parallel_for(paths.size(), 0, [&](std::size_t i) { headers[i] = header_of(paths[i]); });
   std::vector<std::size_t> parent(paths.size());
   std::iota(parent.begin(), parent.end(), std::size_t{0});
   for (std::size_t i = 0; i < paths.size(); ++i) {

@@ -269,7 +269,7 @@ namespace stillpoint {
 namespace {
 
 TEST(BvhHeader, ReadsTheHierarchyAndFrameCountWithoutTheMotion) {
-  // Over the header reader's first megabyte, with a defect past it.
+  // Longer than the header reader's first 64 KiB, with a defect past them.
   std::string text = test::small_bvh();
   text.replace(text.find("Frames: 2"), 9, "Frames: 100001");
   for (int f = 0; f < 100000; ++f) {
@@ -286,7 +286,7 @@ TEST(BvhHeader, ReadsTheHierarchyAndFrameCountWithoutTheMotion) {
   EXPECT_EQ(header.channel_count, 9u);
   EXPECT_TRUE(header.values.empty());
   EXPECT_THROW(read_bvh(file.path()), InputError);  // the whole file has the defect
-  // A header the first megabyte does not end is read from the whole file.
+  // A header the first 64 KiB do not end is read from the whole file.
   std::string long_header = "HIERARCHY\n";
   std::size_t roots = 0;
   while (long_header.size() < (std::size_t{1} << 20) + 100) {
