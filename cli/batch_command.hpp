@@ -34,9 +34,9 @@ std::vector<std::vector<std::string>> batch_takes(const std::vector<std::string>
                                                   bool group_files = true);
 
 // Runs every take, writes one line per take in take order (the detect JSON, or
-// {"file": ..., "error": ...}, with "files" for a take of several), a progress bar on `err` when it
-// is a terminal
-// (`progress`), and a summary line on `err`. Returns 0, or 1 if any take failed.
+// {"file": ..., "error": ...}, with "files" for a take of several), a progress bar on `err`
+// when it is a terminal (`progress`), and a summary line on `err`. Returns 0, or 1 if any
+// take failed.
 int run_batch(const BatchOptions& options, std::ostream& out, std::ostream& err, bool progress);
 
 }  // namespace stillpoint
