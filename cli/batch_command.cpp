@@ -27,15 +27,8 @@ std::vector<std::vector<std::string>> batch_takes(const std::vector<std::string>
   for (const std::string& in : inputs) {
     std::error_code ec;
     if (std::filesystem::is_directory(in, ec)) {
-      for (auto it = std::filesystem::recursive_directory_iterator(in, ec);
-           !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
-        if (it->is_regular_file(ec) && is_take_file(it->path().string())) {
-          all.push_back(it->path().string());
-        }
-      }
-      if (ec) {
-        throw InputError(in, 0, "cannot list: " + ec.message());
-      }
+      const std::vector<std::string> inside = take_files_in(in, true);
+      all.insert(all.end(), inside.begin(), inside.end());
     } else if (std::filesystem::exists(in, ec)) {
       all.push_back(in);
     } else {

@@ -580,7 +580,8 @@ BvhFile read_bvh(const std::string& path, std::size_t threads) {
 }
 
 BvhFile read_bvh_header(const std::string& path) {
-  // The hierarchies seen are 5 to 40 KB (100 joints); a batch reads every file's header.
+  // The shared takes' hierarchies are 0.2 to 35 KB (100 joints); a batch reads every file's
+  // header.
   constexpr std::size_t kPrefix = std::size_t{64} << 10;
   std::string text = file_bytes(path, "a BVH file", kPrefix);
   if (text.size() == kPrefix) {

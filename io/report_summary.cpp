@@ -97,9 +97,10 @@ ReportSummary summarize(const Take& take, const std::vector<Constraint>& constra
       const bool world = c.object == p && !c.reference;
       const std::optional<std::size_t> other =
           c.object == p ? c.reference : (c.reference == p ? std::optional(c.object) : std::nullopt);
-      const bool holder = other && !take.objects[*other].prop;
-      for (std::size_t i = c.start; (world || holder) && i <= c.end; ++i) {
-        (world ? still : held)[i] = 1;
+      if (world || (other && !take.objects[*other].prop)) {
+        std::vector<char>& covered = world ? still : held;
+        std::fill(covered.begin() + static_cast<std::ptrdiff_t>(c.start),
+                  covered.begin() + static_cast<std::ptrdiff_t>(c.end) + 1, 1);
       }
     }
     PropSummary prop{take.objects[p].name, p, 0, 0, true};

@@ -41,6 +41,33 @@ bool same_frame_rate(double a, double b) {
   return fps_from_frame_time(a) == fps_from_frame_time(b) || std::abs(a - b) <= 1e-6 * a;
 }
 
+namespace {
+
+template <class Iterator>
+std::vector<std::string> take_files_listed(const std::string& folder) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (auto it = Iterator(folder, ec); !ec && it != Iterator(); it.increment(ec)) {
+    if (it->is_regular_file(ec) && is_take_file(it->path().string())) {
+      out.push_back(it->path().string());
+    }
+  }
+  if (ec) {
+    throw InputError(folder, 0, "cannot list: " + ec.message());
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> take_files_in(const std::string& folder, bool recursive) {
+  std::vector<std::string> out =
+      recursive ? take_files_listed<std::filesystem::recursive_directory_iterator>(folder)
+                : take_files_listed<std::filesystem::directory_iterator>(folder);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 std::vector<std::string> take_files(const std::vector<std::string>& inputs) {
   std::vector<std::string> paths;
   for (const std::string& in : inputs) {
@@ -49,21 +76,11 @@ std::vector<std::string> take_files(const std::vector<std::string>& inputs) {
       paths.push_back(in);
       continue;
     }
-    std::vector<std::string> inside;
-    for (auto it = std::filesystem::directory_iterator(in, ec);
-         !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
-      if (it->is_regular_file(ec) && is_take_file(it->path().string())) {
-        inside.push_back(it->path().string());
-      }
-    }
-    if (ec) {
-      throw InputError(in, 0, "cannot list: " + ec.message());
-    }
+    const std::vector<std::string> inside = take_files_in(in, false);
     if (inside.empty()) {
       throw InputError(in, 0,
                        "is a folder without .bvh, .c3d, .glb or .gltf files, expected a take");
     }
-    std::sort(inside.begin(), inside.end());
     paths.insert(paths.end(), inside.begin(), inside.end());
   }
   return paths;

@@ -40,6 +40,10 @@ bool same_frame_rate(double a, double b);
 // in sorted order: ManipNet's folder per take holds the mug and the two hands.
 Take load_take(const std::vector<std::string>& paths, const LoadOptions& options = {});
 
+// The take files (is_take_file) in `folder`, and with `recursive` in the folders under it,
+// sorted. Throws InputError when it cannot be listed.
+std::vector<std::string> take_files_in(const std::string& folder, bool recursive);
+
 // `inputs` with each folder replaced by the take files directly in it, sorted. Throws
 // InputError for a folder that cannot be listed or holds none.
 std::vector<std::string> take_files(const std::vector<std::string>& inputs);
