@@ -73,7 +73,7 @@ void report(const std::string& out_dir, const std::string& name, const Take& tak
             const DetectionSettings& s, const Detection& d) {
   std::ofstream html(out_dir + "/" + name + ".html");
   write_html_report(html, take, s, d.constraints,
-                    {d.pairs, d.elementary, d.prop_examined_with_holder});
+                    {d.pairs, d.elementary, d.prop_examined_with_holder, d.implied_through_world});
 }
 
 std::string feet(const Take& take, const Detection& d) {

@@ -35,7 +35,8 @@ template <class Write>
 void write_report(benchmark::State& state, const Write& write) {
   const Detected& d = detected();
   const DetectionCounts counts{d.detection.pairs, d.detection.elementary,
-                               d.detection.prop_examined_with_holder};
+                               d.detection.prop_examined_with_holder,
+                               d.detection.implied_through_world};
   std::size_t bytes = 0;
   for (auto _ : state) {
     std::ostringstream out;

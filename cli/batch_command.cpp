@@ -76,8 +76,9 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err, bool 
       load.threads = per_take;
       const Take take = load_take(takes[i], load);
       const Detection d = detect_constraints(take, o.settings, per_take);
-      write_detection_json(line, take, o.settings, d.constraints,
-                           {d.pairs, d.elementary, d.prop_examined_with_holder});
+      write_detection_json(
+          line, take, o.settings, d.constraints,
+          {d.pairs, d.elementary, d.prop_examined_with_holder, d.implied_through_world});
       found[i] = d.constraints.size();
     } catch (const std::exception& e) {
       // One bad take never loses the others: it becomes an error line.

@@ -104,7 +104,8 @@ int run_detect(const TakeArgs& args, const DetectionSettings& settings, std::ost
   start_workers(thread_count(args.threads) - 1);
   const Take take = load_take(args.files, load_options(args));
   const Detection d = detect_constraints(take, settings, args.threads);
-  const DetectionCounts counts{d.pairs, d.elementary, d.prop_examined_with_holder};
+  const DetectionCounts counts{d.pairs, d.elementary, d.prop_examined_with_holder,
+                               d.implied_through_world};
   if (!args.html.empty()) {
     emit(args.html, out,
          [&](std::ostream& o) { write_html_report(o, take, settings, d.constraints, counts); });

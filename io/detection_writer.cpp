@@ -95,7 +95,8 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
   j["summary"] = {{"pairs", counts.pairs},
                   {"elementary", counts.elementary},
                   {"constraints", constraints.size()},
-                  {"by_kind", by_kind}};
+                  {"by_kind", by_kind},
+                  {"implied_through_world", counts.implied_through_world}};
   const ReportSummary summary = summarize(take, constraints, counts.prop_examined_with_holder);
   if (!summary.props.empty()) {
     nlohmann::ordered_json props = nlohmann::ordered_json::array();
@@ -211,6 +212,13 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
                 "elementary\n",
                 constraints.size(), s.rigid, s.line, s.point, counts.pairs, counts.elementary);
   out << line;
+  if (counts.implied_through_world > 0) {
+    std::snprintf(line, sizeof line,
+                  "implied   %zu more between objects, both still against the world (not "
+                  "listed)\n",
+                  counts.implied_through_world);
+    out << line;
+  }
   for (const FootSummary& f : s.feet) {
     std::snprintf(line, sizeof line, "footprints %-24s %3zu (%zu frames, %.1f %% of the take)\n",
                   f.foot.c_str(), f.footprints, f.frames,

@@ -17,6 +17,9 @@ struct DetectionCounts {
   // Per object, 1 for a prop examined against an object that is no prop (Detection's
   // prop_examined_with_holder); empty: every prop was.
   std::vector<char> prop_examined_with_holder;
+  // Constraints between objects left out as implied by both being still against the world
+  // (Detection::implied_through_world).
+  std::size_t implied_through_world = 0;
 };
 
 // {"schema": "stillpoint/1", "take": {...}, "parameters": {...}, "constraints": [...],

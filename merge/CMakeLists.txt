@@ -4,6 +4,7 @@ add_library(stillpoint_merge STATIC
   detect_constraints.cpp
   interval_fit.cpp
   reduction.cpp
+  world_implication.cpp
   temporal_graph.cpp
 )
 target_link_libraries(stillpoint_merge PUBLIC stillpoint_detect Boost::headers)

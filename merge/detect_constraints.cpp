@@ -9,6 +9,7 @@
 #include "detect/relative_motion.hpp"
 #include "detect/zone.hpp"
 #include "kernel/parallel_for.hpp"
+#include "merge/world_implication.hpp"
 
 namespace stillpoint {
 
@@ -66,6 +67,15 @@ Detection detect_constraints(const Take& take, const DetectionSettings& settings
     d.elementary += elementary_count[k];
     d.constraints.insert(d.constraints.end(), per_pair[k].begin(), per_pair[k].end());
   }
+  // The minimal set across pairs: drop constraints between objects that follow from both
+  // being still against the world (a foot planted beside a box at rest).
+  std::vector<double> half_length(take.objects.size(), 0.0);
+  for (std::size_t o = 0; o < take.objects.size(); ++o) {
+    half_length[o] = zone_of(take, o, settings).extent();
+  }
+  const std::size_t found = d.constraints.size();
+  d.constraints = without_implied_through_world(d.constraints, half_length, d.tolerances.drift);
+  d.implied_through_world = found - d.constraints.size();
   return d;
 }
 

@@ -15,6 +15,9 @@ struct Detection {
   std::vector<Constraint> constraints;  // by object, then world before objects, then start
   std::size_t pairs = 0;                // (object, reference) pairs examined
   std::size_t elementary = 0;           // elementary constraints found over all steps
+  // Constraints between two objects left out because both objects are still against the
+  // world over their frames (merge/world_implication.hpp).
+  std::size_t implied_through_world = 0;
   // Per object: 1 for a prop examined against some object that is no prop (either way
   // round), which could have held it.
   std::vector<char> prop_examined_with_holder;

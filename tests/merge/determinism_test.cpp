@@ -17,8 +17,9 @@ std::string report(const Take& take, std::size_t threads) {
   s.references = {"all"};
   const Detection d = detect_constraints(take, s, threads);
   std::ostringstream out;
-  write_detection_json(out, take, s, d.constraints,
-                       {d.pairs, d.elementary, d.prop_examined_with_holder});
+  write_detection_json(
+      out, take, s, d.constraints,
+      {d.pairs, d.elementary, d.prop_examined_with_holder, d.implied_through_world});
   return out.str();
 }
 
