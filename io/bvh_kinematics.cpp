@@ -6,36 +6,35 @@
 #include <Eigen/Geometry>
 
 #include "kernel/parallel_for.hpp"
+#include "kernel/sincos_degrees.hpp"
 
 namespace stillpoint {
 namespace {
 
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
-// r = r * (rotation about coordinate axis `axis` by `deg` degrees). Only the two columns
-// the rotation mixes change: the full 3x3 product's other terms are exact zeros and ones.
-void rotate_about_axis(Eigen::Matrix3d& r, int axis, double deg) {
-  const double a = deg * kDegree;
-  const double c = std::cos(a);
-  const double s = std::sin(a);
+// r = r * (rotation about coordinate axis `axis` by an angle of sine s and cosine c). Only
+// the two columns the rotation mixes change: the full 3x3 product's other terms are exact
+// zeros and ones.
+void rotate_about_axis(Eigen::Matrix3d& r, int axis, SinCos sc) {
   // Rx mixes columns (1, 2), Ry (2, 0), Rz (0, 1): column i' = c i + s j, j' = c j - s i.
   const int i = axis == 0 ? 1 : axis == 1 ? 2 : 0;
   const int j = axis == 0 ? 2 : axis == 1 ? 0 : 1;
   const Eigen::Vector3d ci = r.col(i);
   const Eigen::Vector3d cj = r.col(j);
-  r.col(i) = c * ci + s * cj;
-  r.col(j) = c * cj - s * ci;
+  r.col(i) = sc.cos * ci + sc.sin * cj;
+  r.col(j) = sc.cos * cj - sc.sin * ci;
 }
 
-}  // namespace
-
+// bvh_local_transform with the sine and cosine of channel value k from sincos_of(k).
 // A zero angle is the identity, and is skipped: exactly the same matrix (but for the sign of
 // a zero); 23 % of the bundled CMU take's channel values are exactly zero.
-RigidTransform bvh_local_transform(const BvhJoint& joint, const double* values) {
+template <class SinCosOf>
+RigidTransform local_transform(const BvhJoint& joint, const double* values,
+                               const SinCosOf& sincos_of) {
   RigidTransform t;
   t.translation = joint.offset;
   for (std::size_t k = 0; k < joint.channels.size(); ++k) {
-    const double v = values[joint.first_channel + k];
+    const std::size_t channel = joint.first_channel + k;
+    const double v = values[channel];
     switch (joint.channels[k]) {
       case BvhChannel::Xposition:
         t.translation.x() = v;
@@ -48,22 +47,29 @@ RigidTransform bvh_local_transform(const BvhJoint& joint, const double* values) 
         break;
       case BvhChannel::Xrotation:
         if (v != 0.0) {
-          rotate_about_axis(t.rotation, 0, v);
+          rotate_about_axis(t.rotation, 0, sincos_of(channel));
         }
         break;
       case BvhChannel::Yrotation:
         if (v != 0.0) {
-          rotate_about_axis(t.rotation, 1, v);
+          rotate_about_axis(t.rotation, 1, sincos_of(channel));
         }
         break;
       case BvhChannel::Zrotation:
         if (v != 0.0) {
-          rotate_about_axis(t.rotation, 2, v);
+          rotate_about_axis(t.rotation, 2, sincos_of(channel));
         }
         break;
     }
   }
   return t;
+}
+
+}  // namespace
+
+RigidTransform bvh_local_transform(const BvhJoint& joint, const double* values) {
+  return local_transform(joint, values,
+                         [values](std::size_t channel) { return sincos_degrees(values[channel]); });
 }
 
 std::vector<Object> bvh_objects(const BvhFile& file, std::size_t file_index, std::size_t threads) {
@@ -97,10 +103,17 @@ std::vector<Object> bvh_objects(const BvhFile& file, std::size_t file_index, std
   parallel_for(blocks, workers, [&](std::size_t b) {
     const std::size_t first = file.frames * b / blocks;
     const std::size_t last = file.frames * (b + 1) / blocks;
+    // The sines and cosines of a whole frame's values at once (sincos_degrees' batch form,
+    // the same bits as one at a time); position channels' are computed and not used.
+    std::vector<double> sines(file.channel_count), cosines(file.channel_count);
+    const auto sincos_of = [&](std::size_t channel) {
+      return SinCos{sines[channel], cosines[channel]};
+    };
     for (std::size_t f = first; f < last; ++f) {
       const double* values = file.frame(f);
+      sincos_degrees(values, file.channel_count, sines.data(), cosines.data());
       for (std::size_t j = 0; j < n; ++j) {
-        const RigidTransform local = bvh_local_transform(file.joints[j], values);
+        const RigidTransform local = local_transform(file.joints[j], values, sincos_of);
         const auto parent = file.joints[j].parent;
         objects[j].world[f] = parent ? objects[*parent].world[f] * local : local;
       }

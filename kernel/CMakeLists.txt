@@ -5,6 +5,7 @@ add_library(stillpoint_kernel STATIC
   detection_settings.cpp
   exact_predicates.cpp
   screw.cpp
+  sincos_degrees.cpp
   take.cpp
   unit.cpp
   unit_guess.cpp
