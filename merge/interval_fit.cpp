@@ -4,10 +4,9 @@
 #include <cassert>
 #include <cmath>
 
-#include <Eigen/Eigenvalues>
-
 #include "kernel/exact_predicates.hpp"
 #include "kernel/screw.hpp"
+#include "kernel/symmetric_eigen3.hpp"
 
 namespace stillpoint {
 namespace {
@@ -84,10 +83,11 @@ IntervalFit::Geometry& IntervalFit::geometry(std::size_t s, std::size_t e) const
   const Eigen::Vector3d sum_rt = sum_rt_[e + 1] - sum_rt_[s];
   const Eigen::Matrix3d a = n * Eigen::Matrix3d::Identity() - sum_r.transpose() * sum_r / n;
   const Eigen::Vector3d b = sum_rt - sum_r.transpose() * sum_t / n;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-  eig.computeDirect(a);  // closed form for 3x3: the fits are on the hot path
-  const Eigen::Vector3d lambda = eig.eigenvalues();  // ascending
-  const Eigen::Matrix3d v = eig.eigenvectors();
+  // Closed form for 3x3 (the fits are on the hot path), accurate for the near-zero
+  // eigenvalue of a hinge and the same bits on every CPU.
+  const SymmetricEigen3 eig = symmetric_eigen3(a);
+  const Eigen::Vector3d& lambda = eig.values;  // ascending
+  const Eigen::Matrix3d& v = eig.vectors;
   const Eigen::Vector3d rhs = -b - a * z;
   // Along free directions (no rotation about them) the point stays at the zone centre.
   Eigen::Vector3d tail = Eigen::Vector3d::Zero();  // the contribution of eigenvectors 1, 2
