@@ -12,6 +12,7 @@
 #include <Eigen/SVD>
 
 #include "kernel/order_statistics.hpp"
+#include "kernel/slerp.hpp"
 
 namespace stillpoint {
 namespace {
@@ -265,7 +266,7 @@ std::optional<Object> cluster_object(const C3dFile& file, const std::vector<std:
       } else {
         const double t = static_cast<double>(g - *before) / static_cast<double>(after - *before);
         const Eigen::Quaterniond qa(o.world[*before].rotation), qb(o.world[after].rotation);
-        o.world[g].rotation = qa.slerp(t, qb).normalized().toRotationMatrix();
+        o.world[g].rotation = slerp(qa, qb, t).toRotationMatrix();
         o.world[g].translation =
             (1.0 - t) * o.world[*before].translation + t * o.world[after].translation;
       }

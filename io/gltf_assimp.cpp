@@ -11,6 +11,7 @@
 #include <assimp/Importer.hpp>
 
 #include "io/input_error.hpp"
+#include "kernel/slerp.hpp"
 
 namespace stillpoint {
 namespace {
@@ -116,7 +117,7 @@ Eigen::Quaterniond sample_rotation(const aiQuatKey* keys, unsigned n, double t, 
   const std::size_t k = key_before(keys, n, t, tps);
   const double a = key_blend(keys, n, k, t, tps);
   const Eigen::Quaterniond q0 = quat(keys[k].mValue).normalized();
-  return a == 0.0 ? q0 : q0.slerp(a, quat(keys[k + 1].mValue).normalized()).normalized();
+  return a == 0.0 ? q0 : slerp(q0, quat(keys[k + 1].mValue).normalized(), a);
 }
 
 Eigen::Matrix4d matrix(const aiMatrix4x4& m) {

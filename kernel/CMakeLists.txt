@@ -6,6 +6,7 @@ add_library(stillpoint_kernel STATIC
   exact_predicates.cpp
   screw.cpp
   sincos_degrees.cpp
+  slerp.cpp
   symmetric_eigen3.cpp
   take.cpp
   unit.cpp

@@ -81,7 +81,9 @@ UnitGuess guess_unit(const Take& take) {
   Unit unit = Unit::m;
   double best_err = INFINITY;
   for (Unit u : kUnits) {
-    const double err = std::abs(std::log(size * metres_per_unit(u) / expected));
+    // How many times too large or too small: |log| of the ratio, ranked without the log.
+    const double ratio = size * metres_per_unit(u) / expected;
+    const double err = std::max(ratio, 1.0 / ratio);
     if (err < best_err) {
       best_err = err;
       unit = u;

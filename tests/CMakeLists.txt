@@ -9,6 +9,7 @@ add_executable(stillpoint_tests
   kernel/unit_guess_test.cpp
   kernel/screw_test.cpp
   kernel/sincos_degrees_test.cpp
+  kernel/slerp_test.cpp
   kernel/symmetric_eigen3_test.cpp
   kernel/exact_predicates_test.cpp
   kernel/order_statistics_test.cpp
