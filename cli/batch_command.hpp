@@ -25,8 +25,8 @@ struct BatchOptions {
   DetectionSettings settings;
 };
 
-// The takes of `inputs` (files as given; in folders, searched recursively, every .bvh, .c3d,
-// .glb and .gltf file), each the files of one take (group_take_files, or one file each
+// The takes of `inputs` (files as given; in folders, searched recursively, every take file,
+// is_take_file), each the files of one take (group_take_files, or one file each
 // without `group_files`), in a fixed order (sorted paths), then those of shard k of n: the
 // i-th take belongs to shard i mod n. Throws InputError for a missing input.
 std::vector<std::vector<std::string>> batch_takes(const std::vector<std::string>& inputs,

@@ -49,7 +49,8 @@ void add_unit_option(CLI::App& cmd, std::string& unit) {
 
 void add_take_args(CLI::App& cmd, TakeArgs& args) {
   cmd.add_option("files", args.files,
-                 "take file(s): BVH, C3D or glTF (.glb, .gltf); several files form one take, and "
+                 "take file(s): BVH, C3D, FBX or glTF (.glb, .gltf); several files form one take, "
+                 "and "
                  "a folder stands for the take files in it")
       ->required();
   add_unit_option(cmd, args.unit);
@@ -222,8 +223,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   CLI::App* batch = app.add_subcommand(
       "batch", "detect every take of folders or files in parallel, one JSON line per take");
   batch
-      ->add_option("inputs", batch_options.inputs,
-                   "take files and folders (searched recursively for .bvh, .c3d, .glb, .gltf)")
+      ->add_option(
+          "inputs", batch_options.inputs,
+          "take files and folders (searched recursively for .bvh, .c3d, .fbx, .glb, .gltf)")
       ->required();
   batch->add_option("-o,--output", batch_options.output, "JSON Lines output (default stdout)");
   batch->add_option("-j,--jobs", batch_options.jobs, "parallel takes (default: all cores)");

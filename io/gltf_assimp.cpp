@@ -1,10 +1,15 @@
 #include "io/gltf_assimp.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <map>
+#include <optional>
 #include <set>
+#include <string>
 
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <Eigen/Geometry>
@@ -135,16 +140,66 @@ Eigen::Matrix4d trs(const Eigen::Vector3d& t, const Eigen::Quaterniond& r,
   return m;
 }
 
+// A number from the scene's metadata, which Assimp stores as float, double or integer.
+std::optional<double> metadata_number(const aiScene& scene, const char* key) {
+  const aiMetadata* meta = scene.mMetaData;
+  if (meta == nullptr) {
+    return std::nullopt;
+  }
+  float f = 0.0f;
+  double d = 0.0;
+  int i = 0;
+  if (meta->Get(key, d)) {
+    return d;
+  }
+  if (meta->Get(key, f)) {
+    return static_cast<double>(f);
+  }
+  if (meta->Get(key, i)) {
+    return static_cast<double>(i);
+  }
+  return std::nullopt;
+}
+
+// An FBX file's unit and up axis from its GlobalSettings, as Assimp hands them on:
+// UnitScaleFactor is centimetres per unit (1 when absent, FBX's default); UpAxis 0, 1, 2 is
+// X, Y, Z, and UpAxisSign its sign.
+void fbx_units_and_up(const aiScene& scene, const std::string& path, GltfTake& out) {
+  const std::optional<double> factor = metadata_number(scene, "UnitScaleFactor");
+  if (factor && !(*factor > 0.0 && std::isfinite(*factor))) {
+    throw InputError(path, 0,
+                     "UnitScaleFactor is not a positive number, expected centimetres "
+                     "per unit (1 for centimetres, 100 for metres)");
+  }
+  out.metres_per_unit = 0.01 * factor.value_or(1.0);
+  char reason[96];
+  std::snprintf(reason, sizeof reason,
+                factor ? "FBX UnitScaleFactor %g (centimetres per unit)"
+                       : "FBX without UnitScaleFactor: centimetres",
+                factor.value_or(1.0));
+  out.unit_reason = reason;
+  const std::optional<double> axis = metadata_number(scene, "UpAxis");
+  const std::optional<double> sign = metadata_number(scene, "UpAxisSign");
+  if (axis && (*axis == 0.0 || *axis == 1.0 || *axis == 2.0)) {
+    out.up = Eigen::Vector3d::Unit(static_cast<int>(*axis)) * (sign && *sign < 0.0 ? -1.0 : 1.0);
+  }
+}
+
 }  // namespace
 
 GltfTake read_gltf_assimp(const std::string& path) {
+  const std::string format = assimp_format_of(path);
+  const bool fbx = format == "FBX";
   Assimp::Importer importer;
+  // FBX pivots, pre- and post-rotations baked into each node (otherwise Assimp inserts a chain
+  // of helper nodes, "$AssimpFbx$", between a bone and its parent).
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
   if (scene == nullptr || scene->mRootNode == nullptr) {
-    throw InputError(path, 0, std::string("cannot read as glTF: ") + importer.GetErrorString());
+    throw InputError(path, 0, "cannot read as " + format + ": " + importer.GetErrorString());
   }
   if (scene->mNumAnimations == 0) {
-    throw InputError(path, 0, "no animation, expected an animated glTF take");
+    throw InputError(path, 0, "no animation, expected an animated " + format + " take");
   }
   // Channels by node name, from every animation.
   std::map<std::string, Channel> channels;
@@ -176,6 +231,11 @@ GltfTake read_gltf_assimp(const std::string& path) {
   GltfTake out;
   out.frames = times.size();
   out.frame_time = (times.back() - times.front()) / static_cast<double>(times.size() - 1);
+  if (fbx) {
+    fbx_units_and_up(*scene, path, out);
+  } else {
+    out.unit_reason = "glTF positions are in metres";
+  }
   // Which nodes are objects: animated ones and skin bones.
   std::set<std::string> bones;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {

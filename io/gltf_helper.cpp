@@ -1,4 +1,4 @@
-// stillpoint-gltf FILE: reads a glTF take through Assimp (gltf_assimp.hpp) and writes it to
+// stillpoint-gltf FILE: reads a glTF or FBX take through Assimp (gltf_assimp.hpp) and writes it to
 // standard output as a glTF stream (gltf_stream.hpp), or the error that reading it raised.
 // Run by read_gltf (gltf_reader.hpp), not by people. Exit codes: 0 (a take or an error was
 // written), 1 (standard output failed), 2 (usage).
@@ -11,7 +11,7 @@
 
 int main(int argc, char** argv) {
   if (argc != 2) {
-    std::cerr << "usage: stillpoint-gltf FILE.gltf|FILE.glb (run by stillpoint)\n";
+    std::cerr << "usage: stillpoint-gltf FILE.gltf|FILE.glb|FILE.fbx (run by stillpoint)\n";
     return 2;
   }
   try {

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <climits>
@@ -108,16 +109,25 @@ bool read_all_within(int fd, double seconds, std::string& out) {
 
 }  // namespace
 
+std::string assimp_format_of(const std::string& path) {
+  const std::size_t dot = path.rfind('.');
+  std::string ext = dot == std::string::npos ? std::string() : path.substr(dot);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".fbx" ? "FBX" : "glTF";
+}
+
 GltfTake read_gltf(const std::string& path, std::size_t file_index) {
+  const std::string format = assimp_format_of(path);
   const std::string helper = helper_path();
   if (helper.empty()) {
     throw InputError(path, 0,
-                     std::string("cannot read glTF: the ") + kHelper +
+                     "cannot read " + format + ": the " + std::string(kHelper) +
                          " helper is not installed next to stillpoint");
   }
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) {
-    throw InputError(path, 0, std::string("cannot read glTF: ") + std::strerror(errno));
+    throw InputError(path, 0, "cannot read " + format + ": " + std::strerror(errno));
   }
   Fd read_end{fds[0]}, write_end{fds[1]};
   posix_spawn_file_actions_t actions;
@@ -130,8 +140,9 @@ GltfTake read_gltf(const std::string& path, std::size_t file_index) {
   const int spawned = posix_spawn(&pid, helper.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0) {
-    throw InputError(path, 0,
-                     "cannot read glTF: cannot run " + helper + ": " + std::strerror(spawned));
+    throw InputError(
+        path, 0,
+        "cannot read " + format + ": cannot run " + helper + ": " + std::strerror(spawned));
   }
   close(write_end.fd);
   write_end.fd = -1;
@@ -148,12 +159,13 @@ GltfTake read_gltf(const std::string& path, std::size_t file_index) {
     char seconds[32];
     std::snprintf(seconds, sizeof seconds, "%g", limit);
     throw InputError(path, 0,
-                     std::string("cannot read glTF: the reader took longer than ") + seconds +
+                     "cannot read " + format + ": the reader took longer than " +
+                         std::string(seconds) +
                          " s on this file (STILLPOINT_GLTF_TIMEOUT sets the limit)");
   }
   if (WIFSIGNALED(status)) {
     throw InputError(path, 0,
-                     "cannot read glTF: the reader crashed on this file (signal " +
+                     "cannot read " + format + ": the reader crashed on this file (signal " +
                          std::to_string(WTERMSIG(status)) + ")");
   }
   GltfTake take = read_gltf_stream(bytes, path);

@@ -1,5 +1,5 @@
 #pragma once
-// glTF 2.0 (.gltf, .glb) takes, read through Assimp.
+// glTF 2.0 (.gltf, .glb) and FBX (.fbx) takes, read through Assimp.
 //
 // Assimp runs in a helper process, stillpoint-gltf (gltf_helper.cpp), that hands the take
 // back as bytes (gltf_stream.hpp): the stillpoint program is linked statically for its
@@ -12,8 +12,10 @@
 // (interpolation, forward kinematics) is in double. Frame times come from the file: the
 // frames are the regular grid on which every key lies (the smallest key spacing; a channel
 // may skip frames, which are then interpolated), at the keys' own times.
-// World units are metres (glTF's unit). Node scales are factored out of the poses (they must
-// be uniform): positions stay in metres and the zones are scaled with their nodes.
+// Units: glTF's are metres; an FBX file's are its UnitScaleFactor centimetres (FBX's own
+// convention; 1 when the file gives none), positions kept in them. Node scales are factored
+// out of the poses (they must be uniform): positions stay in those units and the zones are
+// scaled with their nodes. FBX pivots and pre-rotations are baked into the nodes' transforms.
 
 #include <cstddef>
 #include <string>
@@ -26,7 +28,12 @@ namespace stillpoint {
 struct GltfTake {
   std::vector<Object> objects;  // animated nodes and skin bones, parents before children
   std::size_t frames = 0;
-  double frame_time = 0.0;  // seconds
+  double frame_time = 0.0;       // seconds
+  double metres_per_unit = 1.0;  // of the positions, as the file declares it
+  std::string unit_reason;       // where metres_per_unit comes from, for reports
+  // The file's up axis (FBX UpAxis and UpAxisSign), a unit coordinate axis; zero when the file
+  // does not say (glTF: +Y by its specification, left to the caller).
+  Eigen::Vector3d up = Eigen::Vector3d::Zero();
 };
 
 // Objects are the nodes that are animated or are bones of a skin; an object's parent is its
@@ -36,7 +43,11 @@ struct GltfTake {
 // An object's zone spans the bounding boxes of its meshes and of those on nodes below it
 // that are not animated (an animated empty carrying its mesh on a child node; skinned
 // meshes only on the object's own node). Throws InputError naming the file for anything
-// Assimp cannot read, a file without animation, keys on no regular grid or a non-uniform scale.
+// Assimp cannot read, a file without animation, keys on no regular grid, a non-uniform scale
+// or an FBX UnitScaleFactor that is not a positive number.
 GltfTake read_gltf(const std::string& path, std::size_t file_index);
+
+// "FBX" for a path ending in .fbx (any case), else "glTF": the format named in messages.
+std::string assimp_format_of(const std::string& path);
 
 }  // namespace stillpoint

@@ -1,5 +1,6 @@
 #include "io/gltf_stream.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -7,7 +8,7 @@
 namespace stillpoint {
 namespace {
 
-constexpr std::string_view kMagic = "stillpoint-gltf/1\n";
+constexpr std::string_view kMagic = "stillpoint-gltf/2\n";
 constexpr std::uint64_t kNoParent = std::numeric_limits<std::uint64_t>::max();
 constexpr std::size_t kPoseBytes = 12 * sizeof(double);
 
@@ -86,6 +87,9 @@ void write_gltf_stream(std::ostream& out, const GltfTake& take) {
   put<std::uint8_t>(out, 0);
   put<std::uint64_t>(out, take.frames);
   put<double>(out, take.frame_time);
+  put<double>(out, take.metres_per_unit);
+  put_string(out, take.unit_reason);
+  out.write(reinterpret_cast<const char*>(take.up.data()), 3 * sizeof(double));
   put<std::uint64_t>(out, take.objects.size());
   for (const Object& o : take.objects) {
     put_string(out, o.name);
@@ -126,6 +130,12 @@ GltfTake read_gltf_stream(std::string_view bytes, const std::string& path) {
   GltfTake take;
   take.frames = static_cast<std::size_t>(in.get<std::uint64_t>());
   take.frame_time = in.get<double>();
+  take.metres_per_unit = in.get<double>();
+  take.unit_reason = in.string();
+  take.up = {in.get<double>(), in.get<double>(), in.get<double>()};
+  if (!(take.metres_per_unit > 0.0) || !std::isfinite(take.metres_per_unit)) {
+    in.fail();
+  }
   if (take.frames > bytes.size() / kPoseBytes) {
     in.fail();
   }

@@ -34,7 +34,7 @@ std::string describe(std::size_t frames, double frame_time) {
 
 bool is_take_file(const std::string& path) {
   const std::string ext = lower_extension(path);
-  return ext == ".bvh" || ext == ".c3d" || ext == ".glb" || ext == ".gltf";
+  return ext == ".bvh" || ext == ".c3d" || ext == ".fbx" || ext == ".glb" || ext == ".gltf";
 }
 
 bool same_frame_rate(double a, double b) {
@@ -78,8 +78,8 @@ std::vector<std::string> take_files(const std::vector<std::string>& inputs) {
     }
     const std::vector<std::string> inside = take_files_in(in, false);
     if (inside.empty()) {
-      throw InputError(in, 0,
-                       "is a folder without .bvh, .c3d, .glb or .gltf files, expected a take");
+      throw InputError(
+          in, 0, "is a folder without .bvh, .c3d, .fbx, .glb or .gltf files, expected a take");
     }
     paths.insert(paths.end(), inside.begin(), inside.end());
   }
@@ -93,8 +93,25 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
   }
   std::vector<std::vector<Object>> per_file;
   Take take;
-  bool any_gltf = false;
-  std::optional<Unit> c3d_unit;  // the unit of the take's C3D files
+  // The unit the files declare (C3D POINT:UNITS, glTF metres, FBX UnitScaleFactor), and the
+  // first file that declared it; BVH files declare none. --unit overrides them all.
+  struct DeclaredUnit {
+    Unit unit;
+    std::string reason;
+    std::string path;
+  };
+  std::optional<DeclaredUnit> declared;
+  const auto declare = [&](const std::string& path, Unit unit, std::string reason) {
+    if (declared && declared->unit != unit) {
+      throw InputError(path, 0,
+                       "is in " + std::string(unit_name(unit)) + ", expected " +
+                           std::string(unit_name(declared->unit)) + " like " + declared->path +
+                           ": the files of one take share one unit (or give --unit)");
+    }
+    if (!declared) {
+      declared = DeclaredUnit{unit, std::move(reason), path};
+    }
+  };
   for (std::size_t f = 0; f < paths.size(); ++f) {
     const std::string& path = paths[f];
     const std::string ext = lower_extension(path);
@@ -105,12 +122,23 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
       frames = bvh.frames;
       frame_time = bvh.frame_time;
       per_file.push_back(bvh_objects(bvh, f, options.threads));
-    } else if (ext == ".glb" || ext == ".gltf") {
+    } else if (ext == ".glb" || ext == ".gltf" || ext == ".fbx") {
       GltfTake gltf = read_gltf(path, f);
       frames = gltf.frames;
       frame_time = gltf.frame_time;
       per_file.push_back(std::move(gltf.objects));
-      any_gltf = true;
+      if (!options.unit) {
+        const std::optional<Unit> unit = unit_of_metres(gltf.metres_per_unit);
+        if (!unit) {
+          throw InputError(path, 0,
+                           "its unit (" + gltf.unit_reason + ") is none of " + unit_choices() +
+                               ", expected one of them (or give --unit)");
+        }
+        declare(path, *unit, gltf.unit_reason);
+      }
+      if (take.up.isZero()) {
+        take.up = gltf.up;
+      }
     } else if (ext == ".c3d") {
       C3dFile c3d = read_c3d(path);
       const std::optional<Unit> unit = options.unit ? options.unit : parse_unit(c3d.units);
@@ -119,13 +147,9 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
                          "POINT:UNITS is '" + c3d.units + "', expected one of " + unit_choices() +
                              " (or give --unit)");
       }
-      if (c3d_unit && *c3d_unit != *unit) {
-        throw InputError(path, 0,
-                         "is in " + std::string(unit_name(*unit)) +
-                             ", expected the unit of the take's other C3D files, " +
-                             std::string(unit_name(*c3d_unit)));
+      if (!options.unit) {
+        declare(path, *unit, "POINT:UNITS of the C3D file");
       }
-      c3d_unit = unit;
       frames = c3d.frames;
       frame_time = 1.0 / c3d.rate;
       per_file.push_back(c3d_objects(c3d, f, metres_per_unit(*unit)));
@@ -144,8 +168,8 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
         take.up = Eigen::Vector3d(c3d.up[0], c3d.up[1], c3d.up[2]);
       }
     } else {
-      throw InputError(path, 0,
-                       "unsupported file type '" + ext + "', expected .bvh, .c3d, .glb or .gltf");
+      throw InputError(
+          path, 0, "unsupported file type '" + ext + "', expected .bvh, .c3d, .fbx, .glb or .gltf");
     }
     if (f == 0) {
       take.frames = frames;
@@ -201,19 +225,10 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
     take.unit = *options.unit;
     take.unit_guessed = false;
     take.unit_reason = "given with --unit";
-  } else if (c3d_unit) {
-    if (any_gltf && *c3d_unit != Unit::m) {
-      throw InputError(paths[0], 0,
-                       "mixes glTF files (metres) with C3D files in " +
-                           std::string(unit_name(*c3d_unit)) + ", expected one unit (give --unit)");
-    }
-    take.unit = *c3d_unit;
+  } else if (declared) {
+    take.unit = declared->unit;
     take.unit_guessed = false;
-    take.unit_reason = "POINT:UNITS of the C3D file";
-  } else if (any_gltf) {
-    take.unit = Unit::m;
-    take.unit_guessed = false;
-    take.unit_reason = "glTF positions are in metres";
+    take.unit_reason = declared->reason;
   } else {
     const UnitGuess guess = guess_unit(take);
     take.unit = guess.unit;

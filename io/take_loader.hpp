@@ -18,7 +18,7 @@ struct LoadOptions {
   std::size_t threads = 0;
 };
 
-// Whether `path` names a file load_take reads, by its extension (.bvh, .c3d, .glb, .gltf,
+// Whether `path` names a file load_take reads, by its extension (.bvh, .c3d, .fbx, .glb, .gltf,
 // in any case).
 bool is_take_file(const std::string& path);
 
@@ -27,8 +27,10 @@ bool is_take_file(const std::string& path);
 // a relative 1e-6 (other rates, 29.97 fps say).
 bool same_frame_rate(double a, double b);
 
-// Reads every file (BVH: *.bvh; glTF: *.glb, *.gltf) and joins them into one take; a take
-// with a glTF file is in metres unless options.unit says otherwise. All files must have the same
+// Reads every file (BVH: *.bvh; C3D: *.c3d; glTF: *.glb, *.gltf; FBX: *.fbx) and joins them
+// into one take. Its unit: options.unit when given; else the one its C3D, glTF (metres) and
+// FBX (UnitScaleFactor) files declare, which must agree; else guessed from the skeleton (BVH).
+// Its up axis: the first that a C3D or FBX file declares. All files must have the same
 // frame count and frame rate (frame times that snap to the same whole rate, or differ by at
 // most a relative 1e-6); otherwise InputError names the file that differs. Objects keep file
 // order. A name used in more than one file is prefixed, in every file that uses it, with the
@@ -36,7 +38,7 @@ bool same_frame_rate(double a, double b);
 // "#3"... Props are marked over the whole take (mark_props): an articulated object in a file
 // of its own (a laptop's base and screen) is a prop beside the hands or the body of the other
 // files. Throws InputError for unreadable or malformed files.
-// A folder among `paths` stands for the take files directly in it (.bvh, .c3d, .glb, .gltf),
+// A folder among `paths` stands for the take files directly in it (is_take_file),
 // in sorted order: ManipNet's folder per take holds the mug and the two hands.
 Take load_take(const std::vector<std::string>& paths, const LoadOptions& options = {});
 

@@ -1,5 +1,7 @@
 #include "kernel/unit.hpp"
 
+#include <cmath>
+
 #include <array>
 #include <cassert>
 #include <utility>
@@ -47,6 +49,15 @@ std::string_view unit_name(Unit unit) {
   }
   assert(false && "unknown unit");
   return "?";
+}
+
+std::optional<Unit> unit_of_metres(double metres) {
+  for (const Unit u : {Unit::m, Unit::dm, Unit::cm, Unit::mm, Unit::in, Unit::cmu}) {
+    if (std::abs(metres - metres_per_unit(u)) <= 1e-6 * metres_per_unit(u)) {
+      return u;
+    }
+  }
+  return std::nullopt;
 }
 
 std::optional<Unit> parse_unit(std::string_view name) {

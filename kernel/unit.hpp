@@ -23,6 +23,10 @@ double metres_per_unit(Unit unit);
 // The name used on the command line and in reports: "m", "dm", "cm", "mm", "in", "cmu".
 std::string_view unit_name(Unit unit);
 
+// The unit of `metres` metres, to a relative 1e-6 (a file's declared scale, stored as float);
+// std::nullopt when none is.
+std::optional<Unit> unit_of_metres(double metres);
+
 // Inverse of unit_name; std::nullopt for an unknown name.
 std::optional<Unit> parse_unit(std::string_view name);
 

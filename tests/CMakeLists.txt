@@ -34,6 +34,7 @@ add_executable(stillpoint_tests
   io/decimal_test.cpp
   io/gltf_reader_test.cpp
   io/gltf_stream_test.cpp
+  io/fbx_reader_test.cpp
   io/shared_takes_test.cpp
   cli/run_test.cpp
   cli/compare_batch_test.cpp

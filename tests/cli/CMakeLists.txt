@@ -78,8 +78,11 @@ cli_test(compare_bad_report 1 ARGS compare @INPUT@ @INPUT@ INPUT "not json\n"
 cli_test(batch_missing 1 ARGS batch /nonexistent/folder ERR "/nonexistent/folder: no such file")
 cli_test(bad_glb 1 ARGS info @INPUT@ NAME take.glb INPUT "glTF not really\n"
          ERR "take.glb: cannot read as glTF")
-cli_test(unsupported_type 1 ARGS info @INPUT@ NAME take.fbx INPUT "x\n"
-         ERR "take.fbx: unsupported file type '.fbx', expected .bvh, .c3d, .glb or .gltf")
+cli_test(unsupported_type 1 ARGS info @INPUT@ NAME take.obj INPUT "x\n"
+         ERR "take.obj: unsupported file type '.obj', expected .bvh, .c3d, .fbx, .glb or .gltf")
+# FBX goes through the same helper as glTF.
+cli_test(bad_fbx 1 ARGS info @INPUT@ NAME take.fbx INPUT "not an FBX file\n"
+         ERR "^stillpoint: error: [^\n]*take.fbx: cannot read as FBX[^\n]*\n?$")
 # A C3D file that is not one: one line naming the file and the byte, exit 1.
 cli_test(bad_c3d 1 ARGS detect @INPUT@ NAME take.c3d INPUT "not a C3D file\n"
          ERR "^stillpoint: error: [^\n]*take.c3d: at byte 0: expected a 512-byte header[^\n]*\n?$")
@@ -94,7 +97,7 @@ cli_test(gltf_time_limit 1 ARGS info @INPUT@ INPUT "glTF" NAME input.glb
 cli_test(threads_option 0 ARGS detect --threads 1 ${take} OUT "cmu")
 # A folder is the take files in it; one without any is one line, exit 1.
 cli_test(folder_without_takes 1 ARGS detect ${CMAKE_CURRENT_SOURCE_DIR}
-         ERR "^stillpoint: error: [^\n]*tests/cli: is a folder without .bvh, .c3d, .glb or .gltf files, expected a take\n?$")
+         ERR "^stillpoint: error: [^\n]*tests/cli: is a folder without .bvh, .c3d, .fbx, .glb or .gltf files, expected a take\n?$")
 cli_test(folder_of_one_take 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data OUT "frames:   994")
 cli_test(batch_one_file_per_take 0 ARGS batch --one-file-per-take ${take}
          ERR "1 take, 1 ok, 0 failed")

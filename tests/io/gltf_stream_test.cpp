@@ -13,6 +13,9 @@ GltfTake sample() {
   GltfTake t;
   t.frames = 3;
   t.frame_time = 1.0 / 30.0;
+  t.metres_per_unit = 0.0254;
+  t.unit_reason = "FBX UnitScaleFactor 2.54 (centimetres per unit)";
+  t.up = {0.0, 0.0, -1.0};
   for (int k = 0; k < 2; ++k) {
     Object o;
     o.name = k == 0 ? "Hips" : "mug";
@@ -44,6 +47,9 @@ TEST(GltfStream, RoundTripIsExact) {
   ASSERT_EQ(back.objects.size(), 2u);
   EXPECT_EQ(back.frames, 3u);
   EXPECT_EQ(back.frame_time, t.frame_time);
+  EXPECT_EQ(back.metres_per_unit, t.metres_per_unit);
+  EXPECT_EQ(back.unit_reason, t.unit_reason);
+  EXPECT_EQ(back.up, t.up);
   for (std::size_t k = 0; k < 2; ++k) {
     EXPECT_EQ(back.objects[k].name, t.objects[k].name);
     EXPECT_EQ(back.objects[k].parent, t.objects[k].parent);

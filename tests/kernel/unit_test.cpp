@@ -15,6 +15,15 @@ TEST(Unit, MetresPerUnit) {
   EXPECT_NEAR(metres_per_unit(Unit::cmu), 0.0564444444, 1e-9);
 }
 
+TEST(Unit, FromMetresPerUnit) {
+  for (const Unit u : {Unit::m, Unit::dm, Unit::cm, Unit::mm, Unit::in, Unit::cmu}) {
+    EXPECT_EQ(unit_of_metres(metres_per_unit(u)), u);
+  }
+  EXPECT_EQ(unit_of_metres(0.01 * static_cast<double>(2.54f)), Unit::in);  // a float factor
+  EXPECT_FALSE(unit_of_metres(0.03));
+  EXPECT_FALSE(unit_of_metres(0.0));
+}
+
 TEST(Unit, NamesRoundTrip) {
   for (Unit u : {Unit::m, Unit::dm, Unit::cm, Unit::mm, Unit::in, Unit::cmu}) {
     EXPECT_EQ(parse_unit(unit_name(u)), u);

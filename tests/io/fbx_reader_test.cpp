@@ -1,0 +1,256 @@
+// FBX takes end to end, through the stillpoint-gltf helper (Assimp), on small ASCII FBX 7.4
+// files written here with known motion: a hand that carries a ball.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "io/input_error.hpp"
+#include "io/take_loader.hpp"
+#include "merge/detect_constraints.hpp"
+#include "test_support.hpp"
+
+namespace stillpoint {
+namespace {
+
+constexpr long long kTicksPerSecond = 46186158000LL;  // FBX time unit
+
+// One Model node of an FBX file: its parent (index, -1 for the scene), rest translation and,
+// per frame, translation and rotation about Z (degrees; empty: not animated), and a mesh (a
+// box of half-size `box` around the node, 0 for none). File units.
+struct FbxNode {
+  std::string name;
+  int parent = -1;
+  Eigen::Vector3d rest = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> translation;
+  std::vector<double> z_rotation;
+  double box = 0.0;
+};
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string out;
+  for (const std::string& s : v) {
+    out += (out.empty() ? "" : ",") + s;
+  }
+  return out;
+}
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+// An ASCII FBX 7.4 file of `nodes` keyed on every frame at `fps`, with the given
+// UnitScaleFactor (centimetres per unit) and UpAxis (0, 1, 2: X, Y, Z).
+std::string ascii_fbx(const std::vector<FbxNode>& nodes, double fps, double unit_scale,
+                      int up_axis) {
+  std::ostringstream objects, connections;
+  long long id = 1000;
+  const long long stack = id++, layer = id++;
+  objects << "\tAnimationStack: " << stack << ", \"AnimStack::Take 001\", \"\" {\n\t}\n"
+          << "\tAnimationLayer: " << layer << ", \"AnimLayer::BaseLayer\", \"\" {\n\t}\n";
+  connections << "\tC: \"OO\"," << layer << "," << stack << "\n";
+  std::vector<long long> model_ids;
+  for (const FbxNode& n : nodes) {
+    const long long model = id++;
+    model_ids.push_back(model);
+    objects << "\tModel: " << model << ", \"Model::" << n.name << "\", \"Null\" {\n"
+            << "\t\tVersion: 232\n\t\tProperties70:  {\n"
+            << "\t\t\tP: \"Lcl Translation\", \"Lcl Translation\", \"\", \"A\","
+            << number(n.rest.x()) << "," << number(n.rest.y()) << "," << number(n.rest.z())
+            << "\n\t\t}\n\t}\n";
+    connections << "\tC: \"OO\"," << model << ","
+                << (n.parent < 0 ? 0 : model_ids[static_cast<std::size_t>(n.parent)]) << "\n";
+    if (n.box > 0.0) {
+      const long long geometry = id++;
+      std::vector<std::string> v;
+      for (int c = 0; c < 8; ++c) {
+        for (int k = 0; k < 3; ++k) {
+          v.push_back(number(((c >> k) & 1) ? n.box : -n.box));
+        }
+      }
+      // Two triangles per face would do; four suffice for a mesh with the box's extent.
+      const std::vector<std::string> faces = {"0", "1", "-4", "4", "5", "-8",
+                                              "0", "2", "-7", "1", "3", "-8"};
+      objects << "\tGeometry: " << geometry << ", \"Geometry::\", \"Mesh\" {\n"
+              << "\t\tVertices: *24 {\n\t\t\ta: " << joined(v) << "\n\t\t}\n"
+              << "\t\tPolygonVertexIndex: *12 {\n\t\t\ta: " << joined(faces) << "\n\t\t}\n"
+              << "\t\tGeometryVersion: 124\n\t}\n";
+      connections << "\tC: \"OO\"," << geometry << "," << model << "\n";
+    }
+    const auto curves = [&](const char* property, const char* short_name,
+                            const std::vector<std::vector<double>>& channels) {
+      const long long node = id++;
+      objects << "\tAnimationCurveNode: " << node << ", \"AnimCurveNode::" << short_name
+              << "\", \"\" {\n\t\tProperties70:  {\n";
+      for (const char* axis : {"X", "Y", "Z"}) {
+        objects << "\t\t\tP: \"d|" << axis << "\", \"Number\", \"\", \"A\",0\n";
+      }
+      objects << "\t\t}\n\t}\n";
+      connections << "\tC: \"OO\"," << node << "," << layer << "\n"
+                  << "\tC: \"OP\"," << node << "," << model << ", \"" << property << "\"\n";
+      for (int axis = 0; axis < 3; ++axis) {
+        const std::vector<double>& values = channels[static_cast<std::size_t>(axis)];
+        std::vector<std::string> times, keys;
+        for (std::size_t f = 0; f < values.size(); ++f) {
+          times.push_back(std::to_string(static_cast<long long>(
+              std::llround(static_cast<double>(f) * static_cast<double>(kTicksPerSecond) / fps))));
+          keys.push_back(number(values[f]));
+        }
+        const long long curve = id++;
+        const std::string count = std::to_string(values.size());
+        objects << "\tAnimationCurve: " << curve << ", \"AnimCurve::\", \"\" {\n"
+                << "\t\tDefault: 0\n\t\tKeyVer: 4009\n"
+                << "\t\tKeyTime: *" << count << " {\n\t\t\ta: " << joined(times) << "\n\t\t}\n"
+                << "\t\tKeyValueFloat: *" << count << " {\n\t\t\ta: " << joined(keys) << "\n\t\t}\n"
+                << "\t\tKeyAttrFlags: *1 {\n\t\t\ta: 24836\n\t\t}\n"
+                << "\t\tKeyAttrDataFloat: *4 {\n\t\t\ta: 0,0,255790911,0\n\t\t}\n"
+                << "\t\tKeyAttrRefCount: *1 {\n\t\t\ta: " << count << "\n\t\t}\n\t}\n";
+        connections << "\tC: \"OP\"," << curve << "," << node << ", \"d|"
+                    << "XYZ"[axis] << "\"\n";
+      }
+    };
+    if (!n.translation.empty()) {
+      std::vector<std::vector<double>> c(3);
+      for (const Eigen::Vector3d& t : n.translation) {
+        for (int k = 0; k < 3; ++k) {
+          c[static_cast<std::size_t>(k)].push_back(t[k]);
+        }
+      }
+      curves("Lcl Translation", "T", c);
+    }
+    if (!n.z_rotation.empty()) {
+      const std::vector<double> zero(n.z_rotation.size(), 0.0);
+      curves("Lcl Rotation", "R", {zero, zero, n.z_rotation});
+    }
+  }
+  std::ostringstream out;
+  out << "; FBX 7.4.0 project file\n"
+      << "FBXHeaderExtension:  {\n\tFBXHeaderVersion: 1003\n\tFBXVersion: 7400\n}\n"
+      << "GlobalSettings:  {\n\tVersion: 1000\n\tProperties70:  {\n"
+      << "\t\tP: \"UpAxis\", \"int\", \"Integer\", \"\"," << up_axis << "\n"
+      << "\t\tP: \"UpAxisSign\", \"int\", \"Integer\", \"\",1\n"
+      << "\t\tP: \"UnitScaleFactor\", \"double\", \"Number\", \"\"," << number(unit_scale) << "\n"
+      << "\t}\n}\n"
+      << "Objects:  {\n"
+      << objects.str() << "}\n"
+      << "Connections:  {\n"
+      << connections.str() << "}\n";
+  return out.str();
+}
+
+// A hand that rests for 15 frames, carries a ball 60 cm in 30 frames while turning it 30
+// degrees about the vertical, and leaves it there, moving up; 61 frames at 30 fps, in cm.
+// The ball hangs 8 cm below the hand's origin while carried.
+struct Carry {
+  std::vector<FbxNode> nodes;
+  Eigen::Vector3d ball_at_frame_30 = Eigen::Vector3d::Zero();
+};
+
+Carry carry() {
+  const std::size_t frames = 61;
+  FbxNode hand{"Hand", -1, {0, 100, 0}, {}, {}, 0.0};
+  FbxNode finger{"Finger", 0, {0, -3, 9}, {}, {}, 0.0};
+  FbxNode ball{"Ball", -1, {0, 92, 0}, {}, {}, 5.0};
+  Carry out;
+  for (std::size_t f = 0; f < frames; ++f) {
+    const double k = std::clamp(static_cast<double>(f) - 14.0, 0.0, 30.0);  // carried frames
+    const double lift = f > 44 ? 2.0 * static_cast<double>(f - 44) : 0.0;
+    const double turn = k;  // degrees
+    hand.translation.push_back({2.0 * k, 100.0 + lift, 0.0});
+    finger.translation.push_back(finger.rest);  // keyed, so an object of its own
+    hand.z_rotation.push_back(turn);
+    // Ball = hand pose * (0, -8, 0), rotated with it.
+    const Eigen::Matrix3d r =
+        Eigen::AngleAxisd(turn * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Vector3d b = Eigen::Vector3d(2.0 * k, 100.0, 0.0) + r * Eigen::Vector3d(0, -8, 0);
+    ball.translation.push_back(b);
+    ball.z_rotation.push_back(turn);
+    if (f == 30) {
+      out.ball_at_frame_30 = b;
+    }
+  }
+  out.nodes = {hand, finger, ball};
+  return out;
+}
+
+TEST(FbxReader, ReadsFramesUnitUpAxisAndPoses) {
+  const Carry c = carry();
+  const test::TempFile file(ascii_fbx(c.nodes, 30.0, 1.0, 1), "carry.fbx");
+  const Take take = load_take({file.path()});
+  EXPECT_EQ(take.frames, 61u);
+  EXPECT_DOUBLE_EQ(take.fps, 30.0);
+  EXPECT_EQ(take.unit, Unit::cm);
+  EXPECT_FALSE(take.unit_guessed);
+  EXPECT_EQ(take.up, Eigen::Vector3d::UnitY());
+  const std::optional<std::size_t> ball = find_object(take, "Ball");
+  ASSERT_TRUE(ball);
+  EXPECT_TRUE(take.objects[*ball].prop);
+  EXPECT_LE((take.objects[*ball].world[30].translation - c.ball_at_frame_30).norm(), 1e-4);
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(16.0 * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  EXPECT_LE((take.objects[*ball].world[30].rotation - turn).norm(), 1e-6);
+  // The finger rides on the hand: its world position is the hand's pose applied to its offset.
+  const std::optional<std::size_t> hand = find_object(take, "Hand");
+  const std::optional<std::size_t> finger = find_object(take, "Finger");
+  ASSERT_TRUE(hand && finger);
+  EXPECT_EQ(take.objects[*finger].parent, hand);
+  EXPECT_LE((take.objects[*finger].world[40].translation -
+             take.objects[*hand].world[40].apply(Eigen::Vector3d(0, -3, 9)))
+                .norm(),
+            1e-4);
+}
+
+TEST(FbxReader, UnitScaleFactorAndUpAxisDecide) {
+  const Carry c = carry();
+  const test::TempFile metres(ascii_fbx(c.nodes, 30.0, 100.0, 1), "m.fbx");
+  EXPECT_EQ(load_take({metres.path()}).unit, Unit::m);
+  const test::TempFile inches(ascii_fbx(c.nodes, 30.0, 2.54, 1), "in.fbx");
+  EXPECT_EQ(load_take({inches.path()}).unit, Unit::in);
+  const test::TempFile z_up(ascii_fbx(c.nodes, 30.0, 1.0, 2), "z.fbx");
+  EXPECT_EQ(load_take({z_up.path()}).up, Eigen::Vector3d::UnitZ());
+  const test::TempFile odd(ascii_fbx(c.nodes, 30.0, 3.0, 1), "odd.fbx");
+  LoadOptions given;
+  given.unit = Unit::mm;
+  EXPECT_EQ(load_take({odd.path()}, given).unit, Unit::mm);
+  try {
+    load_take({odd.path()});
+    ADD_FAILURE() << "a UnitScaleFactor of 3 cm is no unit";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("odd.fbx: its unit (FBX UnitScaleFactor 3"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(FbxReader, TheCarriedBallIsStillAgainstTheHand) {
+  const Carry c = carry();
+  const test::TempFile file(ascii_fbx(c.nodes, 30.0, 1.0, 1), "carry.fbx");
+  const Take take = load_take({file.path()});
+  const std::optional<std::size_t> hand = find_object(take, "Hand");
+  const std::optional<std::size_t> ball = find_object(take, "Ball");
+  ASSERT_TRUE(hand && ball);
+  DetectionSettings settings;
+  settings.references = {"all"};
+  const Detection d = detect_constraints(take, settings);
+  bool carried = false;
+  for (const Constraint& k : d.constraints) {
+    const bool pair =
+        (k.object == *ball && k.reference == hand) || (k.object == *hand && k.reference == ball);
+    if (pair && k.kind == ConstraintKind::rigid && k.start <= 15 && k.end >= 44) {
+      carried = true;
+    }
+  }
+  EXPECT_TRUE(carried);
+}
+
+}  // namespace
+}  // namespace stillpoint
