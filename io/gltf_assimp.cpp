@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
@@ -140,6 +141,22 @@ Eigen::Matrix4d trs(const Eigen::Vector3d& t, const Eigen::Quaterniond& r,
   return m;
 }
 
+// Assimp splits an FBX node's transform into a chain of helper nodes above the node itself,
+// "<node>_$AssimpFbx$_Translation", "..._PreRotation" and so on (pivots, pre- and
+// post-rotations), and puts the keys of each part on its helper. The node at the chain's end
+// carries the node's name and, through forward kinematics, the whole transform: it stands for
+// the chain, and the helpers are never objects. (Assimp's option to fold the chain into one
+// node, AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS false, drops pre-rotations from the keys.)
+constexpr std::string_view kFbxChain = "_$AssimpFbx$_";
+
+bool is_fbx_chain_helper(const std::string& name) {
+  return name.find(kFbxChain) != std::string::npos;
+}
+
+std::string fbx_chain_node(const std::string& name) {
+  return name.substr(0, name.find(kFbxChain));
+}
+
 // A number from the scene's metadata, which Assimp stores as float, double or integer.
 std::optional<double> metadata_number(const aiScene& scene, const char* key) {
   const aiMetadata* meta = scene.mMetaData;
@@ -191,9 +208,6 @@ GltfTake read_gltf_assimp(const std::string& path) {
   const std::string format = assimp_format_of(path);
   const bool fbx = format == "FBX";
   Assimp::Importer importer;
-  // FBX pivots, pre- and post-rotations baked into each node (otherwise Assimp inserts a chain
-  // of helper nodes, "$AssimpFbx$", between a bone and its parent).
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError(path, 0, "cannot read as " + format + ": " + importer.GetErrorString());
@@ -236,7 +250,16 @@ GltfTake read_gltf_assimp(const std::string& path) {
   } else {
     out.unit_reason = "glTF positions are in metres";
   }
-  // Which nodes are objects: animated ones and skin bones.
+  // Which nodes are objects: animated ones (through a helper of their chain too) and skin
+  // bones.
+  std::set<std::string> animated;
+  std::set<std::string> animated_in_parts;  // chains whose helpers carry keys
+  for (const auto& [name, channel] : channels) {
+    animated.insert(fbx_chain_node(name));
+    if (is_fbx_chain_helper(name)) {
+      animated_in_parts.insert(fbx_chain_node(name));
+    }
+  }
   std::set<std::string> bones;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     for (unsigned b = 0; b < scene->mMeshes[m]->mNumBones; ++b) {
@@ -263,6 +286,16 @@ GltfTake read_gltf_assimp(const std::string& path) {
       stack.emplace_back(n->mChildren[c], static_cast<int>(nodes.size() - 1));
     }
   }
+  // A chain whose keys all sit on its end node holds the whole local transform there (Assimp
+  // folds pre-rotations and the rest into those keys): its helpers' own transforms would count
+  // twice, and are taken as the identity.
+  std::vector<char> folded(nodes.size(), 0);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const std::string name = nodes[i]->mName.C_Str();
+    const std::string base = fbx_chain_node(name);
+    folded[i] = is_fbx_chain_helper(name) && channels.count(base) != 0 &&
+                animated_in_parts.count(base) == 0;
+  }
   std::vector<int> object_of(nodes.size(), -1);
   // The nearest object strictly above node i, -1 for none.
   const auto object_above = [&](std::size_t i) {
@@ -275,7 +308,7 @@ GltfTake read_gltf_assimp(const std::string& path) {
   };
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const std::string name = nodes[i]->mName.C_Str();
-    if (channels.count(name) == 0 && bones.count(name) == 0) {
+    if (is_fbx_chain_helper(name) || (animated.count(name) == 0 && bones.count(name) == 0)) {
       continue;
     }
     const int parent = object_above(i);
@@ -298,7 +331,8 @@ GltfTake read_gltf_assimp(const std::string& path) {
   for (std::size_t f = 0; f < out.frames; ++f) {
     const double t = times[f];
     for (std::size_t i = 0; i < nodes.size(); ++i) {
-      Eigen::Matrix4d local = matrix(nodes[i]->mTransformation);
+      Eigen::Matrix4d local =
+          folded[i] ? Eigen::Matrix4d::Identity() : matrix(nodes[i]->mTransformation);
       const auto ch = channels.find(nodes[i]->mName.C_Str());
       if (ch != channels.end()) {
         const aiNodeAnim* a = ch->second.anim;

@@ -15,7 +15,8 @@
 // Units: glTF's are metres; an FBX file's are its UnitScaleFactor centimetres (FBX's own
 // convention; 1 when the file gives none), positions kept in them. Node scales are factored
 // out of the poses (they must be uniform): positions stay in those units and the zones are
-// scaled with their nodes. FBX pivots and pre-rotations are baked into the nodes' transforms.
+// scaled with their nodes. FBX pre-rotations and pivots count as the format defines them;
+// the helper nodes into which Assimp splits them ("_$AssimpFbx$_") are never objects.
 
 #include <cstddef>
 #include <string>

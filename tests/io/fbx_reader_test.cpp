@@ -32,6 +32,7 @@ struct FbxNode {
   std::vector<Eigen::Vector3d> translation;
   std::vector<double> z_rotation;
   double box = 0.0;
+  double z_pre_rotation = 0.0;  // FBX PreRotation about Z, degrees: world = pre * local
 };
 
 std::string joined(const std::vector<std::string>& v) {
@@ -65,8 +66,13 @@ std::string ascii_fbx(const std::vector<FbxNode>& nodes, double fps, double unit
     objects << "\tModel: " << model << ", \"Model::" << n.name << "\", \"Null\" {\n"
             << "\t\tVersion: 232\n\t\tProperties70:  {\n"
             << "\t\t\tP: \"Lcl Translation\", \"Lcl Translation\", \"\", \"A\","
-            << number(n.rest.x()) << "," << number(n.rest.y()) << "," << number(n.rest.z())
-            << "\n\t\t}\n\t}\n";
+            << number(n.rest.x()) << "," << number(n.rest.y()) << "," << number(n.rest.z()) << "\n";
+    if (n.z_pre_rotation != 0.0) {
+      objects << "\t\t\tP: \"RotationActive\", \"bool\", \"\", \"\",1\n"
+              << "\t\t\tP: \"PreRotation\", \"Vector3D\", \"Vector\", \"\",0,0,"
+              << number(n.z_pre_rotation) << "\n";
+    }
+    objects << "\t\t}\n\t}\n";
     connections << "\tC: \"OO\"," << model << ","
                 << (n.parent < 0 ? 0 : model_ids[static_cast<std::size_t>(n.parent)]) << "\n";
     if (n.box > 0.0) {
@@ -207,6 +213,21 @@ TEST(FbxReader, ReadsFramesUnitUpAxisAndPoses) {
              take.objects[*hand].world[40].apply(Eigen::Vector3d(0, -3, 9)))
                 .norm(),
             1e-4);
+}
+
+// A bone's PreRotation (Mixamo's bones have them) comes before its keyed rotation.
+TEST(FbxReader, PreRotationsAreBakedIntoTheNodes) {
+  Carry c = carry();
+  c.nodes[0].z_pre_rotation = 90.0;
+  const test::TempFile file(ascii_fbx(c.nodes, 30.0, 1.0, 1), "pre.fbx");
+  const Take take = load_take({file.path()});
+  const std::optional<std::size_t> hand = find_object(take, "Hand");
+  ASSERT_TRUE(hand);
+  const Eigen::Matrix3d expected =
+      Eigen::AngleAxisd((90.0 + 16.0) * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  EXPECT_LE((take.objects[*hand].world[30].rotation - expected).norm(), 1e-6);
+  EXPECT_EQ(take.objects.size(), 3u);  // Assimp's helper nodes for the chain are no objects
+  EXPECT_EQ(take.objects[*hand].name, "Hand");
 }
 
 TEST(FbxReader, UnitScaleFactorAndUpAxisDecide) {
