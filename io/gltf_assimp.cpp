@@ -143,10 +143,12 @@ Eigen::Matrix4d trs(const Eigen::Vector3d& t, const Eigen::Quaterniond& r,
 
 // Assimp splits an FBX node's transform into a chain of helper nodes above the node itself,
 // "<node>_$AssimpFbx$_Translation", "..._PreRotation" and so on (pivots, pre- and
-// post-rotations), and puts the keys of each part on its helper. The node at the chain's end
-// carries the node's name and, through forward kinematics, the whole transform: it stands for
-// the chain, and the helpers are never objects. (Assimp's option to fold the chain into one
-// node, AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS false, drops pre-rotations from the keys.)
+// post-rotations). Its keys go either on the node itself, the whole local transform with the
+// static parts folded in (Assimp's simple animation), or on the helpers, part by part. The
+// node at the chain's end carries the node's name and, through forward kinematics, the whole
+// transform: it stands for the chain, and the helpers are never objects. (Assimp's option to
+// fold the chain into one node, AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS false, drops
+// pre-rotations from the keys: measured on a pre-rotated node, 90 degrees off.)
 constexpr std::string_view kFbxChain = "_$AssimpFbx$_";
 
 bool is_fbx_chain_helper(const std::string& name) {
