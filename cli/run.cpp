@@ -50,8 +50,7 @@ void add_unit_option(CLI::App& cmd, std::string& unit) {
 void add_take_args(CLI::App& cmd, TakeArgs& args) {
   cmd.add_option("files", args.files,
                  "take file(s): BVH, C3D, FBX or glTF (.glb, .gltf); several files form one take, "
-                 "and "
-                 "a folder stands for the take files in it")
+                 "and a folder stands for the take files in it")
       ->required();
   add_unit_option(cmd, args.unit);
   cmd.add_option("-o,--output", args.output, "write the report to this file instead of stdout");

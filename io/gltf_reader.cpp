@@ -10,7 +10,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <climits>
@@ -22,6 +21,7 @@
 
 #include "io/gltf_stream.hpp"
 #include "io/input_error.hpp"
+#include "kernel/ascii.hpp"
 
 extern char** environ;
 
@@ -110,11 +110,7 @@ bool read_all_within(int fd, double seconds, std::string& out) {
 }  // namespace
 
 std::string assimp_format_of(const std::string& path) {
-  const std::size_t dot = path.rfind('.');
-  std::string ext = dot == std::string::npos ? std::string() : path.substr(dot);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == ".fbx" ? "FBX" : "glTF";
+  return lower_extension(path) == ".fbx" ? "FBX" : "glTF";
 }
 
 GltfTake read_gltf(const std::string& path, std::size_t file_index) {

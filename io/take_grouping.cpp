@@ -28,7 +28,7 @@ FileHeader header_of(const std::string& path) {
   const std::filesystem::path p(path);
   h.folder = p.parent_path().lexically_normal().string();
   h.stem = p.stem().string();
-  if (ascii_lower(p.extension().string()) != ".bvh") {
+  if (lower_extension(path) != ".bvh") {
     return h;
   }
   try {

@@ -20,9 +20,8 @@
 namespace stillpoint {
 namespace {
 
-std::string lower_extension(const std::string& path) {
-  return ascii_lower(std::filesystem::path(path).extension().string());
-}
+// The extensions load_take reads, for messages.
+constexpr const char* kTakeFileTypes = ".bvh, .c3d, .fbx, .glb or .gltf";
 
 std::string describe(std::size_t frames, double frame_time) {
   std::ostringstream s;
@@ -79,7 +78,7 @@ std::vector<std::string> take_files(const std::vector<std::string>& inputs) {
     const std::vector<std::string> inside = take_files_in(in, false);
     if (inside.empty()) {
       throw InputError(
-          in, 0, "is a folder without .bvh, .c3d, .fbx, .glb or .gltf files, expected a take");
+          in, 0, std::string("is a folder without ") + kTakeFileTypes + " files, expected a take");
     }
     paths.insert(paths.end(), inside.begin(), inside.end());
   }
@@ -168,8 +167,7 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
         take.up = Eigen::Vector3d(c3d.up[0], c3d.up[1], c3d.up[2]);
       }
     } else {
-      throw InputError(
-          path, 0, "unsupported file type '" + ext + "', expected .bvh, .c3d, .fbx, .glb or .gltf");
+      throw InputError(path, 0, "unsupported file type '" + ext + "', expected " + kTakeFileTypes);
     }
     if (f == 0) {
       take.frames = frames;

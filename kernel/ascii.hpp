@@ -1,6 +1,7 @@
 #pragma once
 // ASCII case folding for names and file extensions (locale-independent, so deterministic).
 
+#include <filesystem>
 #include <string>
 
 namespace stillpoint {
@@ -12,6 +13,11 @@ inline std::string ascii_lower(std::string s) {
     }
   }
   return s;
+}
+
+// The extension of `path` with its dot, lower case: ".bvh" for "take.BVH"; "" for none.
+inline std::string lower_extension(const std::string& path) {
+  return ascii_lower(std::filesystem::path(path).extension().string());
 }
 
 }  // namespace stillpoint

@@ -6,10 +6,10 @@
 // multiple of 90 degrees gives exact zeros and ones, and there is no rounding of the argument
 // to radians; the result is the same bits on every x86-64 CPU (glibc picks its sine code by CPU
 // at run time, FMA or not); and the batch form runs two angles per instruction (posing a take
-// is three angles per joint and frame). Accuracy: within 0.77 ulp of the true value of the
-// given angle (4 million random angles against long double: 95 % correctly rounded), where
-// std::sin(deg * pi / 180) is off by up to millions of ulp near multiples of 180 degrees (the
-// rounding of the argument, about 1e-16 absolute).
+// is three angles per joint and frame). Accuracy: within 1 ulp of the true value of the
+// given angle (tested against long double), where std::sin(deg * pi / 180) rounds the angle
+// to radians first: near multiples of 180 degrees that leaves about 1e-16 absolute, many ulp
+// of the small result.
 
 #include <cstddef>
 

@@ -6,7 +6,7 @@
 // their code by CPU at run time, so interpolated poses could differ in their last bits between
 // machines. Here the angle comes from a series in plain arithmetic and the sines from
 // sincos_degrees, so the result is the same bits on every x86-64 CPU; it agrees with Eigen's
-// to about 1e-15.
+// to 1e-14 radians (tested).
 
 #include <Eigen/Geometry>
 

@@ -74,7 +74,7 @@ SymmetricEigen3 symmetric_eigen3(const Eigen::Matrix3d& a_in) {
   // m = q I + p c with trace(c) = 0 and |c|_F^2 = 6; the eigenvalues are q + 2 p cos(phi +
   // 2 pi k / 3), where cos(3 phi) = det(c) / 2 and phi is in [0, pi / 3].
   const double q = m.trace() / 3.0;
-  Eigen::Matrix3d b = m - q * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d b = m - q * Eigen::Matrix3d::Identity();
   const double p2 = (b(0, 0) * b(0, 0) + b(1, 1) * b(1, 1) + b(2, 2) * b(2, 2) +
                      2.0 * (b(1, 0) * b(1, 0) + b(2, 0) * b(2, 0) + b(2, 1) * b(2, 1))) /
                     6.0;

@@ -52,7 +52,7 @@ std::string_view unit_name(Unit unit) {
 }
 
 std::optional<Unit> unit_of_metres(double metres) {
-  for (const Unit u : {Unit::m, Unit::dm, Unit::cm, Unit::mm, Unit::in, Unit::cmu}) {
+  for (const auto& [u, name] : kNames) {
     if (std::abs(metres - metres_per_unit(u)) <= 1e-6 * metres_per_unit(u)) {
       return u;
     }

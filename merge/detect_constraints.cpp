@@ -68,7 +68,11 @@ Detection detect_constraints(const Take& take, const DetectionSettings& settings
     d.constraints.insert(d.constraints.end(), per_pair[k].begin(), per_pair[k].end());
   }
   // The minimal set across pairs: drop constraints between objects that follow from both
-  // being still against the world (a foot planted beside a box at rest).
+  // being still against the world (a foot planted beside a box at rest). Only pairs of
+  // objects can hold such constraints.
+  if (std::none_of(pairs.begin(), pairs.end(), [](const ObjectPair& p) { return p.reference; })) {
+    return d;
+  }
   std::vector<double> half_length(take.objects.size(), 0.0);
   for (std::size_t o = 0; o < take.objects.size(); ++o) {
     half_length[o] = zone_of(take, o, settings).extent();
