@@ -1,6 +1,7 @@
 #include "merge/reduction.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <optional>
 #include <tuple>
 
@@ -50,21 +51,23 @@ std::vector<Window> sweep(const IntervalFit& fit, ConstraintKind kind, std::size
       }
     }
     // Extend left with the geometry fixed, refitting on the longer window until it stops
-    // growing (a short window's geometry is noisy).
+    // growing (a short window's geometry is noisy). An extension is taken only when the
+    // longer window is feasible itself: its refit geometry and tolerance differ from the
+    // shorter one's, and on a creeping stance the longer window may no longer hold, which
+    // lost the whole window, extension and all.
     std::size_t b = s;
     for (int round = 0; round < 8; ++round) {
       const std::optional<Candidate> c = fit.fit(kind, b, lo);
-      if (!c) {
-        break;
-      }
+      assert(c);  // [b, lo] is feasible
       const double limit = fit.tolerance(kind, b, lo);
-      const std::size_t before = b;
-      while (b > first && fit.frame_holds(*c, b - 1, limit)) {
-        --b;
+      std::size_t reach = b;
+      while (reach > first && fit.frame_holds(*c, reach - 1, limit)) {
+        --reach;
       }
-      if (b == before) {
+      if (reach == b || !ok(reach, lo)) {
         break;
       }
+      b = reach;
     }
     out.push_back({b, lo});
     s = lo;

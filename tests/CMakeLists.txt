@@ -40,6 +40,7 @@ add_executable(stillpoint_tests
   cli/compare_batch_test.cpp
   merge/scenario_test.cpp
   merge/real_takes_test.cpp
+  merge/real_take_invariance_test.cpp
   merge/props_test.cpp
   merge/world_implication_test.cpp
   merge/gait_events_test.cpp

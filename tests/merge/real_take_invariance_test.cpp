@@ -1,0 +1,149 @@
+// Invariance of detection on real takes (the synthetic ones are in scenario_test.cpp):
+// - a rigid motion of the whole scene and a change of unit give the same constraints (kind,
+//   object and frames), on the bundled CMU take;
+// - a lower frame rate keeps how much of the take each foot segment is constrained against
+//   the world, within a few percent: the same take sampled at a half and a quarter of its
+//   rate (the bundled take at 120 fps; the GAMES-105 walk at 100 fps, skipped when
+//   ../shared is absent). Exactly the same is not to be had: a quarter of the frames is other
+//   data, with other samples of the creep and the roll of each stance.
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <Eigen/Geometry>
+
+#include "io/take_loader.hpp"
+#include "merge/detect_constraints.hpp"
+#include "test_support.hpp"
+
+namespace stillpoint {
+namespace {
+
+bool is_foot_segment(std::string name) {
+  for (char& c : name) {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return name.find("ankle") != std::string::npos || name.find("foot") != std::string::npos ||
+         name.find("toe") != std::string::npos;
+}
+
+// Per object, the fraction of the take's frames covered by its constraints against the world.
+std::vector<double> world_coverage(const Take& take, const Detection& d) {
+  std::vector<std::vector<char>> covered(take.objects.size(), std::vector<char>(take.frames, 0));
+  for (const Constraint& c : d.constraints) {
+    if (!c.reference) {
+      std::fill(covered[c.object].begin() + static_cast<long>(c.start),
+                covered[c.object].begin() + static_cast<long>(c.end) + 1, 1);
+    }
+  }
+  std::vector<double> out;
+  for (const std::vector<char>& v : covered) {
+    out.push_back(static_cast<double>(std::count(v.begin(), v.end(), 1)) /
+                  static_cast<double>(take.frames));
+  }
+  return out;
+}
+
+// Every `k`-th frame of `take`, from frame 0, at 1/k of its rate.
+Take every_kth_frame(const Take& take, std::size_t k) {
+  Take out = take;
+  out.fps = take.fps / static_cast<double>(k);
+  out.frame_time = take.frame_time * static_cast<double>(k);
+  out.frames = (take.frames + k - 1) / k;
+  for (Object& o : out.objects) {
+    std::vector<RigidTransform> world;
+    for (std::size_t f = 0; f < o.world.size(); f += k) {
+      world.push_back(o.world[f]);
+    }
+    o.world = std::move(world);
+  }
+  return out;
+}
+
+void expect_same_constraints(const Detection& a, const Detection& b, const char* what) {
+  ASSERT_EQ(a.constraints.size(), b.constraints.size()) << what;
+  for (std::size_t k = 0; k < a.constraints.size(); ++k) {
+    const Constraint& x = a.constraints[k];
+    const Constraint& y = b.constraints[k];
+    EXPECT_EQ(x.object, y.object) << what << ", constraint " << k;
+    EXPECT_EQ(x.kind, y.kind) << what << ", constraint " << k;
+    EXPECT_EQ(x.start, y.start) << what << ", constraint " << k;
+    EXPECT_EQ(x.end, y.end) << what << ", constraint " << k;
+  }
+}
+
+TEST(RealTakeInvariance, RigidMotionAndUnitKeepTheConstraints) {
+  const Take take = load_take({test::bundled_take()});
+  const Detection d0 = detect_constraints(take, {});
+  ASSERT_GT(d0.constraints.size(), 100u);
+
+  Take moved = take;
+  RigidTransform g;
+  g.rotation = Eigen::AngleAxisd(2.1, Eigen::Vector3d(0.3, 1.0, -0.2).normalized()).matrix();
+  g.translation = Eigen::Vector3d(50.0, -10.0, 30.0);
+  for (Object& o : moved.objects) {
+    for (RigidTransform& w : o.world) {
+      w = g * w;
+    }
+  }
+  expect_same_constraints(d0, detect_constraints(moved, {}), "moved and turned");
+
+  // The same take in another unit: 3 file units for every 100 of the original.
+  Take rescaled = take;
+  const double k = 100.0 / 3.0;
+  rescaled.metres_per_unit = take.metres_per_unit / k;
+  for (Object& o : rescaled.objects) {
+    for (RigidTransform& w : o.world) {
+      w.translation *= k;
+    }
+    for (Eigen::Vector3d& z : o.zone) {
+      z *= k;
+    }
+  }
+  expect_same_constraints(d0, detect_constraints(rescaled, {}), "another unit");
+}
+
+// The mean over foot segments of |coverage at 1/k of the rate - coverage at the full rate|
+// stays within 0.06, and each within 0.15 (at the full rate the feet are covered 50 to 80 %).
+void expect_frame_rate_keeps_foot_coverage(const Take& take) {
+  const std::vector<double> full = world_coverage(take, detect_constraints(take, {}));
+  for (std::size_t k : {2u, 4u}) {
+    const Take lower = every_kth_frame(take, k);
+    const std::vector<double> part = world_coverage(lower, detect_constraints(lower, {}));
+    double sum = 0.0, worst = 0.0;
+    std::size_t feet = 0;
+    for (std::size_t o = 0; o < take.objects.size(); ++o) {
+      if (is_foot_segment(take.objects[o].name)) {
+        const double change = std::abs(part[o] - full[o]);
+        sum += change;
+        worst = std::max(worst, change);
+        ++feet;
+        EXPECT_LE(change, 0.15) << take.objects[o].name << " at 1/" << k
+                                << " of the rate: " << full[o] << " then " << part[o];
+      }
+    }
+    ASSERT_GE(feet, 4u);
+    const double mean = sum / static_cast<double>(feet);
+    std::printf("%s at 1/%zu of %.0f fps: foot coverage changes by %.3f on average, %.3f at most\n",
+                take.files[0].substr(take.files[0].rfind('/') + 1).c_str(), k, take.fps, mean,
+                worst);
+    EXPECT_LE(mean, 0.06) << "at 1/" << k << " of the rate";
+  }
+}
+
+TEST(RealTakeInvariance, FrameRateKeepsFootCoverageOfTheBundledTake) {
+  expect_frame_rate_keeps_foot_coverage(load_take({test::bundled_take()}));
+}
+
+TEST(RealTakeInvariance, FrameRateKeepsFootCoverageOfTheGames105Walk) {
+  STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
+  expect_frame_rate_keeps_foot_coverage(load_take({dir + "/games105_walk_and_turn_left.bvh"}));
+}
+
+}  // namespace
+}  // namespace stillpoint
