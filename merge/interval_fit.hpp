@@ -77,6 +77,9 @@ class IntervalFit {
   // refined constraint only: over a few frames the slope is mostly noise.)
   bool feasible(ConstraintKind kind, std::size_t s, std::size_t e) const;
 
+  // The drift tolerance, file units.
+  double drift_tolerance() const { return drift_; }
+
   // Whether frame j's witnesses of c lie within `limit` of their means over c's interval.
   bool frame_holds(const Candidate& c, std::size_t j, double limit) const;
 

@@ -20,11 +20,13 @@ struct Window {
 
 // Windows on which `kind` holds, in [first, last], in order. From a start s, the end is
 // pushed as far as the refitted geometry holds (galloping, then bisection); the window is then
-// extended to the left with that geometry fixed, so the next geometry's reach is not a
-// compromise between two (the heel point of a heel rocker, then the ball point of the foot
-// flat and toe rocker that follow). The next window starts where this one ends.
+// extended to the left, so the next geometry's reach is not a compromise between two (the
+// heel point of a heel rocker, then the ball point of the foot flat and toe rocker that
+// follow). The next window starts where this one ends. long_enough(s, e): whether [s, e] is
+// long enough to be a constraint; a window that is not even from `first` is not extended.
+template <class LongEnough>
 std::vector<Window> sweep(const IntervalFit& fit, ConstraintKind kind, std::size_t first,
-                          std::size_t last) {
+                          std::size_t last, const LongEnough& long_enough) {
   std::vector<Window> out;
   const auto ok = [&](std::size_t s, std::size_t e) { return fit.feasible(kind, s, e); };
   std::size_t s = first;
@@ -50,21 +52,37 @@ std::vector<Window> sweep(const IntervalFit& fit, ConstraintKind kind, std::size
         (ok(s, mid) ? lo : hi) = mid;
       }
     }
-    // Extend left with the geometry fixed, refitting on the longer window until it stops
-    // growing (a short window's geometry is noisy). An extension is taken only when the
-    // longer window is feasible itself: its refit geometry and tolerance differ from the
-    // shorter one's, and on a creeping stance the longer window may no longer hold, which
-    // lost the whole window, extension and all.
+    // Extend left: with the geometry fixed, as far as its points stay within the drift
+    // tolerance; then, unless the window refit from there is feasible, only as far as it is
+    // (galloping back from the last feasible start, then bisection); refitting until it stops
+    // growing. The longer window's own fit and tolerance decide each step, not the shorter
+    // one's (over a few frames that is the noise of those frames, and a toe line that holds
+    // back over the foot flat was cut at the toe rocker's first frame), and a window whose
+    // refit no longer holds is never taken (it was lost whole, extension and all).
     std::size_t b = s;
-    for (int round = 0; round < 8; ++round) {
+    for (int round = 0; round < 8 && long_enough(first, lo); ++round) {
       const std::optional<Candidate> c = fit.fit(kind, b, lo);
       assert(c);  // [b, lo] is feasible
-      const double limit = fit.tolerance(kind, b, lo);
       std::size_t reach = b;
-      while (reach > first && fit.frame_holds(*c, reach - 1, limit)) {
+      while (reach > first && fit.frame_holds(*c, reach - 1, fit.drift_tolerance())) {
         --reach;
       }
-      if (reach == b || !ok(reach, lo)) {
+      if (reach == b) {
+        break;
+      }
+      if (!ok(reach, lo)) {
+        std::size_t bad = reach;
+        for (std::size_t stride = 1; b - bad > stride; stride *= 2) {
+          if (!ok(b - stride, lo)) {
+            bad = b - stride;
+            break;
+          }
+          b -= stride;
+        }
+        while (b - bad > 1) {
+          const std::size_t mid = bad + (b - bad) / 2;
+          (ok(mid, lo) ? b : bad) = mid;
+        }
         break;
       }
       b = reach;
@@ -204,7 +222,8 @@ std::vector<Constraint> reduce_pair(const std::vector<RigidTransform>& poses, co
       }
       const std::size_t run_first = elementary[i].step, run_last = elementary[j].step + 1;
       if (long_enough(run_first, run_last)) {  // as for components
-        keep(ConstraintKind::rigid, sweep(fit, ConstraintKind::rigid, run_first, run_last));
+        keep(ConstraintKind::rigid,
+             sweep(fit, ConstraintKind::rigid, run_first, run_last, long_enough));
       }
       i = j + 1;
     }
@@ -217,8 +236,10 @@ std::vector<Constraint> reduce_pair(const std::vector<RigidTransform>& poses, co
     // Lines and points: over the whole component. Steps within the speed tolerance are rigid
     // even when the body turns slowly about a hinge or a pivot, so this includes runs of rigid
     // steps; a line or point inside a rigid constraint is dropped below as implied.
-    keep(ConstraintKind::line, sweep(fit, ConstraintKind::line, first_frame, last_frame));
-    keep(ConstraintKind::point, sweep(fit, ConstraintKind::point, first_frame, last_frame));
+    keep(ConstraintKind::line,
+         sweep(fit, ConstraintKind::line, first_frame, last_frame, long_enough));
+    keep(ConstraintKind::point,
+         sweep(fit, ConstraintKind::point, first_frame, last_frame, long_enough));
   }
   // The minimal set: drop every constraint implied by another kept one.
   const double half_length = zone.extent();
