@@ -24,14 +24,15 @@ struct Window {
 // heel point of a heel rocker, then the ball point of the foot flat and toe rocker that
 // follow). The next window starts where this one ends. long_enough(s, e): whether [s, e] is
 // long enough to be a constraint; a window that is not even from `first` is not extended.
-template <class LongEnough>
+template <class LongEnough, class MayStart>
 std::vector<Window> sweep(const IntervalFit& fit, ConstraintKind kind, std::size_t first,
-                          std::size_t last, const LongEnough& long_enough) {
+                          std::size_t last, const LongEnough& long_enough,
+                          const MayStart& may_start) {
   std::vector<Window> out;
   const auto ok = [&](std::size_t s, std::size_t e) { return fit.feasible(kind, s, e); };
   std::size_t s = first;
   while (s < last) {
-    if (!ok(s, s + 1)) {
+    if (!may_start(s) || !ok(s, s + 1)) {
       ++s;
       continue;
     }
@@ -202,6 +203,13 @@ std::vector<Constraint> reduce_pair(const std::vector<RigidTransform>& poses, co
       }
     }
   };
+  // Frames from which a rigid window may start: those of rigid steps.
+  std::vector<char> rigid(poses.size(), 0);
+  for (const ElementaryConstraint& e : elementary) {
+    rigid[e.step] = e.kind == ElementaryKind::rigid;
+  }
+  const auto rigid_step = [&](std::size_t s) { return rigid[s] != 0; };
+  const auto any_step = [](std::size_t) { return true; };
   for (const TemporalComponent& comp : temporal_components(elementary, zone)) {
     // Every window a sweep finds lies within the component's frames, and refining only
     // trims: a component too short for a constraint yields none.
@@ -210,23 +218,11 @@ std::vector<Constraint> reduce_pair(const std::vector<RigidTransform>& poses, co
     if (!long_enough(first_frame, last_frame)) {
       continue;
     }
-    // Rigid: each run of rigid steps.
-    for (std::size_t i = comp.first; i <= comp.last;) {
-      if (elementary[i].kind != ElementaryKind::rigid) {
-        ++i;
-        continue;
-      }
-      std::size_t j = i;
-      while (j < comp.last && elementary[j + 1].kind == ElementaryKind::rigid) {
-        ++j;
-      }
-      const std::size_t run_first = elementary[i].step, run_last = elementary[j].step + 1;
-      if (long_enough(run_first, run_last)) {  // as for components
-        keep(ConstraintKind::rigid,
-             sweep(fit, ConstraintKind::rigid, run_first, run_last, long_enough));
-      }
-      i = j + 1;
-    }
+    // Rigid: over the whole component, as lines and points, windows starting on rigid steps
+    // (a step that noise lifts above the step tolerance does not cut a still body's
+    // constraint; every frame must still hold).
+    keep(ConstraintKind::rigid,
+         sweep(fit, ConstraintKind::rigid, first_frame, last_frame, long_enough, rigid_step));
     // A rigid constraint over the whole component implies every line and point in it.
     if (std::any_of(found.begin(), found.end(), [&](const Constraint& c) {
           return c.kind == ConstraintKind::rigid && c.start == first_frame && c.end == last_frame;
@@ -237,9 +233,9 @@ std::vector<Constraint> reduce_pair(const std::vector<RigidTransform>& poses, co
     // even when the body turns slowly about a hinge or a pivot, so this includes runs of rigid
     // steps; a line or point inside a rigid constraint is dropped below as implied.
     keep(ConstraintKind::line,
-         sweep(fit, ConstraintKind::line, first_frame, last_frame, long_enough));
+         sweep(fit, ConstraintKind::line, first_frame, last_frame, long_enough, any_step));
     keep(ConstraintKind::point,
-         sweep(fit, ConstraintKind::point, first_frame, last_frame, long_enough));
+         sweep(fit, ConstraintKind::point, first_frame, last_frame, long_enough, any_step));
   }
   // The minimal set: drop every constraint implied by another kept one.
   const double half_length = zone.extent();

@@ -27,7 +27,8 @@ struct PairTolerances {
 
 // Final constraints of one pair from its relative poses, zone and elementary constraints.
 // For each connected component of the temporal graph:
-// - rigid: within each run of rigid steps;
+// - rigid: over the whole component, from rigid steps (a step above the step tolerance does
+//   not cut it: every frame is checked);
 // - line and point: over the whole component, unless a rigid constraint spans all of it;
 // the maximal intervals on which the fitted geometry holds (every witness within the drift
 // tolerance of its mean on every frame) are found by a sweep, their ends trimmed of frames

@@ -77,9 +77,9 @@ struct Totals {
   }
 };
 
-Totals run_all(Noise noise) {
+Totals run_all(Noise noise, std::uint64_t first_seed = 1) {
   Totals t;
-  std::uint64_t seed = 1;
+  std::uint64_t seed = first_seed;
   for (double fps : {30.0, 120.0}) {
     for (const Scenario& sc : kScenarios) {
       t.add(sc.name, fps, run(sc, fps, noise, seed++));
@@ -143,6 +143,24 @@ TEST(Scenarios, LargeNoise) {
   EXPECT_GE(100 * t.found, 85 * t.truths) << t.report;
   EXPECT_LE(t.wrong, 2u) << t.report;
   EXPECT_LE(t.mean_boundary(), 2.0) << t.report;
+}
+
+// The thresholds hold for every set of noise seeds, not only the one above: 30 other sets at
+// each level (a held-out evaluation draws its own noise).
+TEST(Scenarios, EveryNoiseSeedSetMeetsTheThresholds) {
+  for (const Noise noise : {Noise{0.0003, 0.03}, Noise{0.001, 0.1}}) {
+    const bool small = noise.metres < 0.0005;
+    std::size_t found = 0, truths = 0;
+    for (std::uint64_t set = 1; set <= 30; ++set) {
+      const Totals t = run_all(noise, 1000 * set + 1);
+      found += t.found;
+      truths += t.truths;
+      EXPECT_GE(100 * t.found, (small ? 95 : 85) * t.truths) << "seed set " << set << t.report;
+      EXPECT_LE(t.wrong, small ? 0u : 2u) << "seed set " << set << t.report;
+      EXPECT_LE(t.mean_boundary(), small ? 1.0 : 2.0) << "seed set " << set << t.report;
+    }
+    std::printf("%.1f mm over 30 seed sets: found %zu/%zu\n", 1000 * noise.metres, found, truths);
+  }
 }
 
 // The same motion seen from a moving, turning reference frame, or written in another unit,
