@@ -24,6 +24,7 @@ struct Window {
 // heel point of a heel rocker, then the ball point of the foot flat and toe rocker that
 // follow). The next window starts where this one ends. long_enough(s, e): whether [s, e] is
 // long enough to be a constraint; a window that is not even from `first` is not extended.
+// may_start(s): whether a window may start at frame s (it may then span any frame).
 template <class LongEnough, class MayStart>
 std::vector<Window> sweep(const IntervalFit& fit, ConstraintKind kind, std::size_t first,
                           std::size_t last, const LongEnough& long_enough,
