@@ -65,8 +65,13 @@ std::vector<Window> sweep(const IntervalFit& fit, ConstraintKind kind, std::size
     for (int round = 0; round < 8 && long_enough(first, lo); ++round) {
       const std::optional<Candidate> c = fit.fit(kind, b, lo);
       assert(c);  // [b, lo] is feasible
+      // At most eight times the window's length per round, so that a short window's
+      // extension costs in proportion to its length (unbounded, each short window of a
+      // slowly bending finger reached back over the whole component: `--references all` on
+      // the ManipNet mug took 2.3 s, 1.4 s bounded, 0.9 s before the extension was refit).
+      const std::size_t floor = b - std::min(b - first, 8 * (lo - b));
       std::size_t reach = b;
-      while (reach > first && fit.frame_holds(*c, reach - 1, fit.drift_tolerance())) {
+      while (reach > floor && fit.frame_holds(*c, reach - 1, fit.drift_tolerance())) {
         --reach;
       }
       if (reach == b) {
