@@ -18,6 +18,38 @@ struct Window {
   std::size_t e;
 };
 
+// The position furthest from `from` towards `to` (either side) at which `feasible` holds,
+// feasible(from) being known: galloping (1, 3, 7, ... positions away), then bisection between
+// the last feasible and the first infeasible position found. When `to_infeasible`,
+// feasible(to) is known false and not asked.
+template <class Feasible>
+std::size_t reach_towards(std::size_t from, std::size_t to, bool to_infeasible,
+                          const Feasible& feasible) {
+  const auto distance = [](std::size_t a, std::size_t b) { return a > b ? a - b : b - a; };
+  std::size_t good = from;
+  std::optional<std::size_t> bad;
+  if (to_infeasible) {
+    bad = to;
+  }
+  for (std::size_t stride = 1; good != to; stride *= 2) {
+    const std::size_t d = std::min(stride, distance(good, to));
+    const std::size_t cand = to > from ? good + d : good - d;
+    if (to_infeasible && cand == to) {
+      break;
+    }
+    if (!feasible(cand)) {
+      bad = cand;
+      break;
+    }
+    good = cand;
+  }
+  while (bad && distance(good, *bad) > 1) {
+    const std::size_t mid = std::min(good, *bad) + distance(good, *bad) / 2;
+    (feasible(mid) ? good : *bad) = mid;
+  }
+  return good;
+}
+
 // Windows on which `kind` holds, in [first, last], in order. From a start s, the end is
 // pushed as far as the refitted geometry holds (galloping, then bisection); the window is then
 // extended to the left, so the next geometry's reach is not a compromise between two (the
@@ -37,23 +69,8 @@ std::vector<Window> sweep(const IntervalFit& fit, ConstraintKind kind, std::size
       ++s;
       continue;
     }
-    std::size_t lo = s + 1;
-    std::size_t hi = 0;  // 0: no known infeasible end
-    for (std::size_t stride = 1; lo < last; stride *= 2) {
-      const std::size_t cand = std::min(lo + stride, last);
-      if (ok(s, cand)) {
-        lo = cand;
-      } else {
-        hi = cand;
-        break;
-      }
-    }
-    if (hi != 0) {
-      while (hi - lo > 1) {
-        const std::size_t mid = lo + (hi - lo) / 2;
-        (ok(s, mid) ? lo : hi) = mid;
-      }
-    }
+    const std::size_t lo =
+        reach_towards(s + 1, last, false, [&](std::size_t e) { return ok(s, e); });
     // Extend left: with the geometry fixed, as far as its points stay within the drift
     // tolerance; then, unless the window refit from there is feasible, only as far as it is
     // (galloping back from the last feasible start, then bisection); refitting until it stops
@@ -66,9 +83,7 @@ std::vector<Window> sweep(const IntervalFit& fit, ConstraintKind kind, std::size
       const std::optional<Candidate> c = fit.fit(kind, b, lo);
       assert(c);  // [b, lo] is feasible
       // At most eight times the window's length per round, so that a short window's
-      // extension costs in proportion to its length (unbounded, each short window of a
-      // slowly bending finger reached back over the whole component: `--references all` on
-      // the ManipNet mug took 2.3 s, 1.4 s bounded, 0.9 s before the extension was refit).
+      // extension costs in proportion to its length, not to its component's.
       const std::size_t floor = b - std::min(b - first, 8 * (lo - b));
       std::size_t reach = b;
       while (reach > floor && fit.frame_holds(*c, reach - 1, fit.drift_tolerance())) {
@@ -78,18 +93,7 @@ std::vector<Window> sweep(const IntervalFit& fit, ConstraintKind kind, std::size
         break;
       }
       if (!ok(reach, lo)) {
-        std::size_t bad = reach;
-        for (std::size_t stride = 1; b - bad > stride; stride *= 2) {
-          if (!ok(b - stride, lo)) {
-            bad = b - stride;
-            break;
-          }
-          b -= stride;
-        }
-        while (b - bad > 1) {
-          const std::size_t mid = bad + (b - bad) / 2;
-          (ok(mid, lo) ? b : bad) = mid;
-        }
+        b = reach_towards(b, reach, true, [&](std::size_t start) { return ok(start, lo); });
         break;
       }
       b = reach;
@@ -209,12 +213,6 @@ std::vector<Constraint> reduce_pair(const std::vector<RigidTransform>& poses, co
       }
     }
   };
-  // Frames from which a rigid window may start: those of rigid steps.
-  std::vector<char> rigid(poses.size(), 0);
-  for (const ElementaryConstraint& e : elementary) {
-    rigid[e.step] = e.kind == ElementaryKind::rigid;
-  }
-  const auto rigid_step = [&](std::size_t s) { return rigid[s] != 0; };
   const auto any_step = [](std::size_t) { return true; };
   for (const TemporalComponent& comp : temporal_components(elementary, zone)) {
     // Every window a sweep finds lies within the component's frames, and refining only
@@ -227,6 +225,10 @@ std::vector<Constraint> reduce_pair(const std::vector<RigidTransform>& poses, co
     // Rigid: over the whole component, as lines and points, windows starting on rigid steps
     // (a step that noise lifts above the step tolerance does not cut a still body's
     // constraint; every frame must still hold).
+    // The component's steps are consecutive: frame f's is elementary[comp.first + f - first].
+    const auto rigid_step = [&](std::size_t f) {
+      return elementary[comp.first + (f - first_frame)].kind == ElementaryKind::rigid;
+    };
     keep(ConstraintKind::rigid,
          sweep(fit, ConstraintKind::rigid, first_frame, last_frame, long_enough, rigid_step));
     // A rigid constraint over the whole component implies every line and point in it.

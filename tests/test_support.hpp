@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -29,6 +30,17 @@ inline std::string shared_mocap_dir() {
 inline std::vector<std::string> manipnet_mug_files(const std::string& dir) {
   return {dir + "/manipnet_mug1_object.bvh", dir + "/manipnet_mug1_leftHand.bvh",
           dir + "/manipnet_mug1_rightHand.bvh"};
+}
+
+// Whether a joint is part of a foot by its name: an ankle, foot or toe joint, not an end.
+inline bool is_foot_joint(const std::string& name) {
+  std::string n = name;
+  for (char& c : n) {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return (n.find("ankle") != std::string::npos || n.find("foot") != std::string::npos ||
+          n.find("toe") != std::string::npos) &&
+         n.find("end") == std::string::npos;
 }
 
 inline std::string bundled_take() {

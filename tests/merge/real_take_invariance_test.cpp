@@ -8,7 +8,6 @@
 //   data, with other samples of the creep and the roll of each stance.
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -23,14 +22,6 @@
 
 namespace stillpoint {
 namespace {
-
-bool is_foot_segment(std::string name) {
-  for (char& c : name) {
-    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return name.find("ankle") != std::string::npos || name.find("foot") != std::string::npos ||
-         name.find("toe") != std::string::npos;
-}
 
 // Per object, the fraction of the take's frames covered by its constraints against the world.
 std::vector<double> world_coverage(const Take& take, const Detection& d) {
@@ -118,7 +109,7 @@ void expect_frame_rate_keeps_foot_coverage(const Take& take) {
     double sum = 0.0, worst = 0.0;
     std::size_t feet = 0;
     for (std::size_t o = 0; o < take.objects.size(); ++o) {
-      if (is_foot_segment(take.objects[o].name)) {
+      if (test::is_foot_joint(take.objects[o].name)) {
         const double change = std::abs(part[o] - full[o]);
         sum += change;
         worst = std::max(worst, change);

@@ -6,7 +6,6 @@
 //   covered at least half by constraints on that foot's segments against the world.
 
 #include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <string>
 
@@ -19,20 +18,6 @@
 
 namespace stillpoint {
 namespace {
-
-std::string lower(std::string s) {
-  for (char& c : s) {
-    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return s;
-}
-
-bool is_foot_joint(const std::string& name) {
-  const std::string n = lower(name);
-  return (n.find("ankle") != std::string::npos || n.find("foot") != std::string::npos ||
-          n.find("toe") != std::string::npos) &&
-         n.find("end") == std::string::npos;
-}
 
 bool descends_from(const Take& take, std::size_t i, std::size_t ancestor) {
   for (std::optional<std::size_t> k = i; k; k = take.objects[*k].parent) {
@@ -87,13 +72,13 @@ TEST_P(RealTakes, ConstraintsHoldAndStancesAreCovered) {
   // Stances of every foot joint: runs of speed < 0.1 m/s lasting at least 0.2 s.
   std::size_t stances = 0;
   for (std::size_t j = 0; j < take.objects.size(); ++j) {
-    if (!is_foot_joint(take.objects[j].name)) {
+    if (!test::is_foot_joint(take.objects[j].name)) {
       continue;
     }
     // The foot's segments: the top-most foot joint of this chain and everything under it.
     std::size_t foot = j;
     while (take.objects[foot].parent &&
-           is_foot_joint(take.objects[*take.objects[foot].parent].name)) {
+           test::is_foot_joint(take.objects[*take.objects[foot].parent].name)) {
       foot = *take.objects[foot].parent;
     }
     std::vector<bool> covered(take.frames, false);

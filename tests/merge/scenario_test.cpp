@@ -150,16 +150,24 @@ TEST(Scenarios, LargeNoise) {
 TEST(Scenarios, EveryNoiseSeedSetMeetsTheThresholds) {
   for (const Noise noise : {Noise{0.0003, 0.03}, Noise{0.001, 0.1}}) {
     const bool small = noise.metres < 0.0005;
-    std::size_t found = 0, truths = 0;
+    std::size_t found = 0, truths = 0, wrong = 0, max_boundary = 0;
+    double boundary = 0.0;
     for (std::uint64_t set = 1; set <= 30; ++set) {
       const Totals t = run_all(noise, 1000 * set + 1);
       found += t.found;
       truths += t.truths;
+      wrong += t.wrong;
+      boundary += t.mean_boundary() / 30.0;
+      max_boundary = std::max(max_boundary, t.max_boundary);
       EXPECT_GE(100 * t.found, (small ? 95 : 85) * t.truths) << "seed set " << set << t.report;
       EXPECT_LE(t.wrong, small ? 0u : 2u) << "seed set " << set << t.report;
       EXPECT_LE(t.mean_boundary(), small ? 1.0 : 2.0) << "seed set " << set << t.report;
     }
-    std::printf("%.1f mm over 30 seed sets: found %zu/%zu\n", 1000 * noise.metres, found, truths);
+    // The figures docs/detection.md quotes.
+    std::printf(
+        "%.1f mm over 30 seed sets: found %zu/%zu, wrong %zu, boundary error mean %.2f max %zu "
+        "frames\n",
+        1000 * noise.metres, found, truths, wrong, boundary, max_boundary);
   }
 }
 
