@@ -184,7 +184,8 @@ double IntervalFit::tolerance(ConstraintKind kind, std::size_t s, std::size_t e)
 }
 
 bool IntervalFit::holds(const Candidate& c, double limit) const {
-  for (std::size_t j = c.start; j <= c.end; ++j) {
+  // Last frame first: a window the sweeps push too far fails mostly at its new end.
+  for (std::size_t j = c.end + 1; j-- > c.start;) {
     if (!frame_holds(c, j, limit)) {
       return false;
     }
