@@ -32,19 +32,6 @@ bool is_blank(char c) {
 // kBvhMaxCoordinate in error messages.
 constexpr const char* kCoordinateLimit = "1e12 (file units)";
 
-// A token quoted for an error message: at most 32 characters, non-printables as '?'.
-std::string quote(std::string_view tok) {
-  std::string s = "'";
-  for (std::size_t i = 0; i < tok.size() && i < 32; ++i) {
-    const unsigned char c = static_cast<unsigned char>(tok[i]);
-    s += (c >= 0x20 && c < 0x7f) ? static_cast<char>(c) : '?';
-  }
-  if (tok.size() > 32) {
-    s += "...";
-  }
-  return s + "'";
-}
-
 class Parser {
  public:
   Parser(std::string_view text, const std::string& path, std::size_t threads)
@@ -63,7 +50,7 @@ class Parser {
       fail(0, "empty file, expected a BVH file starting with HIERARCHY");
     }
     if (tok != "HIERARCHY") {
-      fail(tok_line_, "expected HIERARCHY at the start of a BVH file, found " + quote(tok));
+      fail(tok_line_, "expected HIERARCHY at the start of a BVH file, found " + quote_bytes(tok));
     }
     parse_hierarchy(file);
     parse_motion_header(file);
@@ -127,7 +114,7 @@ class Parser {
     if (tok != want) {
       fail(tok.empty() ? line_ : tok_line_,
            "expected '" + std::string(want) + "' " + context + ", found " +
-               (tok.empty() ? std::string("the end of the file") : quote(tok)));
+               (tok.empty() ? std::string("the end of the file") : quote_bytes(tok)));
     }
   }
 
@@ -140,7 +127,7 @@ class Parser {
     const double v = to_double(tok, tok_line_, what);
     if (coordinate && !(std::abs(v) <= kBvhMaxCoordinate)) {
       fail(tok_line_, "expected " + what + " of magnitude at most " + kCoordinateLimit +
-                          ", found " + quote(tok));
+                          ", found " + quote_bytes(tok));
     }
     return v;
   }
@@ -154,13 +141,13 @@ class Parser {
     double v = 0.0;
     const auto [ptr, ec] = std::from_chars(b, e, v);
     if (ec == std::errc::result_out_of_range) {
-      fail(line, "number out of range " + quote(tok) + ", expected " + what);
+      fail(line, "number out of range " + quote_bytes(tok) + ", expected " + what);
     }
     if (ec != std::errc() || ptr != e) {
-      fail(line, "expected " + what + ", found " + quote(tok));
+      fail(line, "expected " + what + ", found " + quote_bytes(tok));
     }
     if (!std::isfinite(v)) {
-      fail(line, "expected a finite number for " + what + ", found " + quote(tok));
+      fail(line, "expected a finite number for " + what + ", found " + quote_bytes(tok));
     }
     return v;
   }
@@ -196,7 +183,7 @@ class Parser {
     j.line = line;
     file.joints.push_back(std::move(j));
     if (!brace_on_line) {
-      expect("{", "after joint " + quote(name));
+      expect("{", "after joint " + quote_bytes(name));
     }
     stack.push_back({file.joints.size() - 1, false, false, false, line});
     return file.joints.size() - 1;
@@ -221,7 +208,7 @@ class Parser {
       if (tok == "}") {
         fail(tok_line_, "unbalanced braces: '}' without a matching '{'");
       }
-      fail(tok_line_, "expected ROOT or MOTION, found " + quote(tok));
+      fail(tok_line_, "expected ROOT or MOTION, found " + quote_bytes(tok));
     }
     if (file.joints.empty()) {
       fail(tok_line_, "no ROOT before MOTION, expected at least one joint");
@@ -236,7 +223,7 @@ class Parser {
       const std::size_t line = tok_line_;
       if (tok == "OFFSET") {
         if (top.has_offset) {
-          fail(line, "a second OFFSET in " + quote(joint.name));
+          fail(line, "a second OFFSET in " + quote_bytes(joint.name));
         }
         Eigen::Vector3d o;
         for (int k = 0; k < 3; ++k) {
@@ -250,13 +237,13 @@ class Parser {
         top.has_offset = true;
       } else if (tok == "CHANNELS" && !top.end_site) {
         if (top.has_channels) {
-          fail(line, "a second CHANNELS in " + quote(joint.name));
+          fail(line, "a second CHANNELS in " + quote_bytes(joint.name));
         }
         parse_channels(file, joint, line);
         top.has_channels = true;
       } else if (tok == "JOINT" && !top.end_site) {
         if (!top.has_offset) {
-          fail(line, "expected OFFSET before JOINT in " + quote(joint.name));
+          fail(line, "expected OFFSET before JOINT in " + quote_bytes(joint.name));
         }
         const std::size_t parent = top.joint;
         open_joint(file, parent, line, stack);
@@ -270,19 +257,19 @@ class Parser {
       } else if (tok == "}") {
         if (!top.has_offset) {
           fail(line, std::string("expected OFFSET in ") +
-                         (top.end_site ? "the End Site of " : "joint ") + quote(joint.name));
+                         (top.end_site ? "the End Site of " : "joint ") + quote_bytes(joint.name));
         }
         stack.pop_back();
       } else if (tok.empty() || tok == "MOTION" || tok == "ROOT") {
         fail(tok.empty() ? line_ : line,
              std::string(tok.empty() ? "unexpected end of file" : "unbalanced braces") +
                  ": expected '}' to close " + (top.end_site ? "the End Site of " : "joint ") +
-                 quote(joint.name) + " opened at line " + std::to_string(top.line));
+                 quote_bytes(joint.name) + " opened at line " + std::to_string(top.line));
       } else {
         fail(line,
              std::string("expected ") +
                  (top.end_site ? "OFFSET or '}'" : "OFFSET, CHANNELS, JOINT, End Site or '}'") +
-                 " in " + quote(joint.name) + ", found " + quote(tok));
+                 " in " + quote_bytes(joint.name) + ", found " + quote_bytes(tok));
       }
     }
   }
@@ -294,8 +281,9 @@ class Parser {
         std::from_chars(count_tok.data(), count_tok.data() + count_tok.size(), n);
     if (count_tok.empty() || ec != std::errc() || ptr != count_tok.data() + count_tok.size() ||
         n > 6) {
-      fail(line, "expected a channel count from 0 to 6 after CHANNELS, found " +
-                     (count_tok.empty() ? std::string("the end of the file") : quote(count_tok)));
+      fail(line,
+           "expected a channel count from 0 to 6 after CHANNELS, found " +
+               (count_tok.empty() ? std::string("the end of the file") : quote_bytes(count_tok)));
     }
     joint.first_channel = file.channel_count;
     for (std::size_t k = 0; k < n; ++k) {
@@ -322,13 +310,14 @@ class Parser {
       } else if (name == "Zrotation") {
         c = BvhChannel::Zrotation;
       } else {
-        fail(line, "unknown channel name " + quote(name) +
+        fail(line, "unknown channel name " + quote_bytes(name) +
                        ", expected Xposition, Yposition, Zposition, Xrotation, Yrotation or "
                        "Zrotation");
       }
       for (BvhChannel prev : joint.channels) {
         if (prev == c) {
-          fail(line, "channel " + quote(name) + " listed twice for " + quote(joint.name));
+          fail(line,
+               "channel " + quote_bytes(name) + " listed twice for " + quote_bytes(joint.name));
         }
       }
       joint.channels.push_back(c);
@@ -350,7 +339,7 @@ class Parser {
     if (tok.substr(0, 7) != "Frames:") {
       fail(tok.empty() ? line_ : tok_line_,
            "expected 'Frames:' after MOTION, found " +
-               (tok.empty() ? std::string("the end of the file") : quote(tok)));
+               (tok.empty() ? std::string("the end of the file") : quote_bytes(tok)));
     }
     const std::size_t frames_line = tok_line_;
     // Some exporters glue the number to the keyword: "Frames:120".
@@ -359,7 +348,7 @@ class Parser {
     const auto [ptr, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), n);
     if (tok.empty() || ec != std::errc() || ptr != tok.data() + tok.size()) {
       fail(frames_line, "expected a non-negative whole number of frames after 'Frames:', found " +
-                            (tok.empty() ? std::string("the end of the file") : quote(tok)));
+                            (tok.empty() ? std::string("the end of the file") : quote_bytes(tok)));
     }
     if (n == 0) {
       fail(frames_line, "'Frames: 0', expected at least one frame");
@@ -371,7 +360,7 @@ class Parser {
     if (tok.substr(0, 5) != "Time:") {
       fail(tok.empty() ? line_ : tok_line_,
            "expected 'Time:' after 'Frame', found " +
-               (tok.empty() ? std::string("the end of the file") : quote(tok)));
+               (tok.empty() ? std::string("the end of the file") : quote_bytes(tok)));
     }
     const std::size_t time_line = tok_line_;
     const double t = tok.size() > 5 ? to_double(tok.substr(5), time_line, "a frame time in seconds")
@@ -386,7 +375,7 @@ class Parser {
     // Nothing else on the Frame Time line.
     const std::string_view rest = rest_of_line();
     if (!rest.empty()) {
-      fail(time_line, "unexpected " + quote(rest) + " after the frame time");
+      fail(time_line, "unexpected " + quote_bytes(rest) + " after the frame time");
     }
     if (file.channel_count == 0) {
       fail(frames_line, "the hierarchy has no channels, expected motion data");
@@ -581,14 +570,15 @@ class Parser {
             case Defect::bad_number: {
               const std::string where = " for channel " + std::to_string(k + 1) + " of " + count;
               if (ec == std::errc::result_out_of_range) {
-                fail(line_, "number out of range " + quote(tok) + where);
+                fail(line_, "number out of range " + quote_bytes(tok) + where);
               }
-              fail(line_, "expected a finite number" + where + ", found " + quote(tok));
+              fail(line_, "expected a finite number" + where + ", found " + quote_bytes(tok));
             }
             case Defect::too_far:
               fail(line_, "expected a position of magnitude at most " +
                               std::string(kCoordinateLimit) + " for channel " +
-                              std::to_string(k + 1) + " of " + count + ", found " + quote(tok));
+                              std::to_string(k + 1) + " of " + count + ", found " +
+                              quote_bytes(tok));
             case Defect::more_values:
               fail(line_, "expected " + count + " values on this frame, found more");
           }

@@ -202,11 +202,11 @@ class Reader {
         need(q, 2, "a parameter's type and dimension count");
         p.type = i8(q);
         if (p.type != -1 && p.type != 1 && p.type != 2 && p.type != 4) {
-          fail(q, "a parameter type of -1, 1, 2 or 4 for " + name + ", found " +
+          fail(q, "a parameter type of -1, 1, 2 or 4 for " + quote_bytes(name) + ", found " +
                       std::to_string(p.type));
         }
         const std::size_t ndims = static_cast<std::size_t>(u8(q + 1));
-        need(q + 2, ndims, "the dimensions of " + name);
+        need(q + 2, ndims, "the dimensions of " + quote_bytes(name));
         std::size_t count = 1;
         for (std::size_t k = 0; k < ndims; ++k) {
           p.dims.push_back(static_cast<std::size_t>(u8(q + 2 + k)));
@@ -214,7 +214,7 @@ class Reader {
         }
         p.data = q + 2 + ndims;
         p.bytes = count * static_cast<std::size_t>(std::abs(p.type));
-        need(p.data, p.bytes, "the data of " + name);
+        need(p.data, p.bytes, "the data of " + quote_bytes(name));
         pending.push_back({id, name, p});
       }
       if (next <= 0) {

@@ -5,8 +5,23 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace stillpoint {
+
+// Bytes of a file quoted in an error message: at most 32 characters, in single quotes,
+// non-printable ones as '?' (a name read from a binary file may hold any byte).
+inline std::string quote_bytes(std::string_view bytes) {
+  std::string s = "'";
+  for (std::size_t i = 0; i < bytes.size() && i < 32; ++i) {
+    const unsigned char c = static_cast<unsigned char>(bytes[i]);
+    s += (c >= 0x20 && c < 0x7f) ? static_cast<char>(c) : '?';
+  }
+  if (bytes.size() > 32) {
+    s += "...";
+  }
+  return s + "'";
+}
 
 class InputError : public std::runtime_error {
  public:
@@ -21,8 +36,16 @@ class InputError : public std::runtime_error {
   const std::string& message() const { return message_; }
 
  private:
+  // One line whatever the file's name or the message hold: line breaks and other control
+  // characters become '?'.
   static std::string format(const std::string& file, std::size_t line, const std::string& msg) {
-    return line > 0 ? file + ":" + std::to_string(line) + ": " + msg : file + ": " + msg;
+    std::string s = line > 0 ? file + ":" + std::to_string(line) + ": " + msg : file + ": " + msg;
+    for (char& c : s) {
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+        c = '?';
+      }
+    }
+    return s;
   }
 
   std::string file_;

@@ -132,6 +132,15 @@ TEST(C3dParser, MalformedFilesNameTheByteAndWhatWasExpected) {
   EXPECT_NE(message(many_frames).find("65535 frames"), std::string::npos);
   std::string parameter_past_end = good.substr(0, 512 + 40);
   EXPECT_NE(message(parameter_past_end).find("expected"), std::string::npos);
+  // A parameter name is any bytes: quoted printable (a name with a line break, found by
+  // fuzzing, made the one-line error three lines).
+  std::string bad_name = good;
+  const std::size_t at = bad_name.find("LABELS");
+  ASSERT_NE(at, std::string::npos);
+  bad_name[at + 2] = '\n';
+  bad_name[at + 6 + 2] = 3;  // the type, after the name and the offset of the next entry
+  EXPECT_NE(message(bad_name).find("for 'LA?ELS', found 3"), std::string::npos)
+      << message(bad_name);
 }
 
 // Truncated at every length and with bytes changed at random (a fixed seed), a file is read

@@ -1,0 +1,66 @@
+// libFuzzer target: a take file of any bytes through the whole command line, as the program
+// reads it (`stillpoint info`, then `stillpoint detect` in text and JSON), in process.
+//
+// The input's first byte picks the file type (even: .bvh, odd: .c3d; glTF and FBX are read by
+// Assimp in a helper process and are not fuzzed here), the rest is the file. The contract
+// checked, beyond the sanitizers' (no crash, no undefined behaviour, no leak): the exit code
+// is 0 or 1, and on 1 the diagnostic is one line naming the file. libFuzzer's -timeout and
+// -rss_limit_mb catch hangs and giant allocations.
+//
+// Built with -DSTILLPOINT_FUZZ=ON and clang (tests/fuzz/README.md).
+
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/run.hpp"
+
+namespace {
+
+std::string file_for(const char* ext) {
+  return "/dev/shm/stillpoint-fuzz-" + std::to_string(getpid()) + ext;
+}
+
+void check(int rc, const std::string& err, const std::string& path, const char* command) {
+  const bool one_line = !err.empty() && err.find('\n') == err.size() - 1;
+  if (rc == 0 || (rc == 1 && one_line && err.find(path) != std::string::npos)) {
+    return;
+  }
+  std::fprintf(stderr, "stillpoint %s: exit code %d, diagnostic:\n%s\n", command, rc, err.c_str());
+  std::abort();
+}
+
+void run_command(const std::string& path, std::initializer_list<const char*> args) {
+  std::vector<const char*> argv = {"stillpoint"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  argv.push_back(path.c_str());
+  std::ostringstream out, err;
+  const int rc = stillpoint::run(static_cast<int>(argv.size()), argv.data(), out, err);
+  check(rc, err.str(), path, argv[1]);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) {
+    return 0;
+  }
+  const std::string path = file_for(data[0] % 2 == 0 ? ".bvh" : ".c3d");
+  {
+    std::ofstream f(path, std::ios::binary | std::ios::trunc);
+    f.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
+  }
+  run_command(path, {"info", "--threads", "1"});
+  run_command(path, {"detect", "--threads", "1"});
+  run_command(path, {"detect", "--threads", "2", "--format", "json", "--references", "all"});
+  std::remove(path.c_str());
+  return 0;
+}
