@@ -133,13 +133,20 @@ struct CompareArgs {
 int run_compare(const CompareArgs& args, std::ostream& out) {
   const ContactLabels reference = read_report_contacts(args.report);
   ContactLabels labels;
+  std::string source = args.labels;  // the file the labels come from
   if (!args.heuristic.empty()) {
     const ReportTake t = read_report_take(args.report);
     labels = heuristic_contacts(load_take(t.files, {unit_of(t.unit)}), args.heuristic);
+    source = t.files.empty() ? args.report : t.files.front();
   } else {
     const std::string& l = args.labels;
     labels = l.size() > 5 && l.substr(l.size() - 5) == ".json" ? read_report_contacts(l)
                                                                : read_contact_csv(l);
+  }
+  if (labels.frames != reference.frames) {
+    throw InputError(source, 0,
+                     "has " + std::to_string(labels.frames) + " frames, expected " +
+                         std::to_string(reference.frames) + " like the report " + args.report);
   }
   const Comparison c = compare_contacts(reference, labels);
   emit(args.output, out, [&](std::ostream& o) {

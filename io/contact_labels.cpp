@@ -41,7 +41,8 @@ nlohmann::json read_json(const std::string& path) {
   }
   try {
     return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond a double's range.
     throw InputError(path, 0, std::string("invalid JSON (") + e.what() + "), expected a report");
   }
 }

@@ -114,6 +114,14 @@ TEST_F(CompareTest, BadLabelsNameFileAndLine) {
   EXPECT_EQ(run_cli({"compare", report_.path(), bad.path()}, nullptr, &err), kExitInputError);
   EXPECT_NE(err.find("bad.csv:3: expected 0 or 1 for LeftAnkle"), std::string::npos) << err;
   EXPECT_EQ(run_cli({"compare", report_.path()}, nullptr, &err), kExitUsage);
+  // Labels of another length: an input error naming them (it was a usage error naming
+  // neither file).
+  const test::TempFile short_labels("frame,LeftAnkle\n0,1\n1,0\n", "short.csv");
+  EXPECT_EQ(run_cli({"compare", report_.path(), short_labels.path()}, nullptr, &err),
+            kExitInputError);
+  EXPECT_NE(err.find("short.csv: has 2 frames, expected 994 like the report"), std::string::npos)
+      << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
 }
 
 // A report whose fields have other types (a hand-edited file, another tool's JSON) is one
@@ -140,6 +148,17 @@ TEST_F(CompareTest, ReportsOfTheWrongShapeNameTheFile) {
       EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
     }
   }
+}
+
+// A number no double holds is invalid JSON naming the file (found by fuzzing: the JSON
+// library's out_of_range escaped as a line without the file's name).
+TEST_F(CompareTest, NumbersBeyondADoubleNameTheFile) {
+  const test::TempFile bad("{\"schema\": \"stillpoint/1\", \"take\": {\"frames\": 1e999}}",
+                           "huge.json");
+  std::string err;
+  EXPECT_EQ(run_cli({"compare", bad.path(), report_.path()}, nullptr, &err), kExitInputError);
+  EXPECT_NE(err.find("huge.json: invalid JSON"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
 }
 
 TEST(Batch, KeepsEveryGoodTakeAndNamesTheBrokenOne) {
