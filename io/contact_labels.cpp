@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -56,6 +60,22 @@ void require_report(const nlohmann::json& j, const std::string& path) {
     throw InputError(path, 0, "expected a stillpoint report (\"schema\": \"stillpoint/1\")");
   }
 }
+
+// A count or a frame number of a report: a JSON integer from 0 to 2^53 (a float, a negative
+// or a larger number is no frame: converting it would be undefined).
+std::size_t whole_number(const nlohmann::json& v, const std::string& path, const char* what) {
+  if (!v.is_number_unsigned() || v.get<std::uint64_t>() > (std::uint64_t{1} << 53)) {
+    throw InputError(
+        path, 0,
+        std::string("expected a whole number for ") + what + ", found " + v.dump().substr(0, 32));
+  }
+  return static_cast<std::size_t>(v.get<std::uint64_t>());
+}
+
+// The most contact labels a report gives, names times frames (128 MiB as bits): a report's
+// frame count is a claim its size does not bound, so it is checked before anything is
+// allocated. A 31-segment skeleton may have 34 million frames, 79 hours at 120 fps.
+constexpr std::size_t kMaxNameFrames = std::size_t{1} << 30;
 
 }  // namespace
 
@@ -123,19 +143,35 @@ ContactLabels read_report_contacts(const std::string& path) {
   require_report(j, path);
   ContactLabels labels;
   try {
-    labels.frames = j["take"]["frames"].get<std::size_t>();
+    labels.frames = whole_number(j["take"]["frames"], path, "take.frames");
     labels.fps = j["take"].value("fps", 0.0);
     if (labels.frames == 0 || labels.frames > (std::size_t{1} << 31)) {
       throw InputError(path, 0, "expected a frame count from 1 to 2^31");
     }
+    std::set<std::string> world_names;
+    for (const auto& c : j["constraints"]) {
+      if (c.at("reference").get<std::string>() == "world") {
+        world_names.insert(c.at("object").get<std::string>());
+      }
+    }
+    if (world_names.size() > kMaxNameFrames / labels.frames) {
+      throw InputError(path, 0,
+                       "expected at most 2^30 contact labels, found " +
+                           std::to_string(world_names.size()) + " objects with constraints over " +
+                           std::to_string(labels.frames) + " frames");
+    }
+    // Intervals by object, in the order objects first appear; merged before the frames are
+    // marked, so that overlapping constraints cost their union (many constraints over a long
+    // take would otherwise mark the same frames again and again).
     std::map<std::string, std::size_t> index;
+    std::vector<std::vector<std::pair<std::size_t, std::size_t>>> intervals;
     for (const auto& c : j["constraints"]) {
       if (c.at("reference").get<std::string>() != "world") {
         continue;
       }
       const std::string name = c.at("object").get<std::string>();
-      const std::size_t s = c.at("start").get<std::size_t>();
-      const std::size_t e = c.at("end").get<std::size_t>();
+      const std::size_t s = whole_number(c.at("start"), path, "a constraint's start");
+      const std::size_t e = whole_number(c.at("end"), path, "a constraint's end");
       if (s > e || e >= labels.frames) {
         throw InputError(path, 0, "constraint of " + name + " outside the take's frames");
       }
@@ -143,11 +179,23 @@ ContactLabels read_report_contacts(const std::string& path) {
       if (it == index.end()) {
         it = index.emplace(name, labels.names.size()).first;
         labels.names.push_back(name);
-        labels.contact.emplace_back(labels.frames, false);
+        intervals.emplace_back();
       }
-      for (std::size_t f = s; f <= e; ++f) {
-        labels.contact[it->second][f] = true;
+      intervals[it->second].emplace_back(s, e);
+    }
+    for (auto& v : intervals) {
+      std::sort(v.begin(), v.end());
+      std::vector<bool> contact(labels.frames, false);
+      std::size_t marked = 0;  // frames before this are marked where they should be
+      for (const auto& [s, e] : v) {
+        if (e + 1 > marked) {
+          const std::size_t from = std::max(s, marked);
+          std::fill(contact.begin() + static_cast<std::ptrdiff_t>(from),
+                    contact.begin() + static_cast<std::ptrdiff_t>(e + 1), true);
+          marked = e + 1;
+        }
       }
+      labels.contact.push_back(std::move(contact));
     }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path, 0, std::string("malformed report: ") + e.what());

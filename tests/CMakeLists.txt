@@ -27,6 +27,7 @@ add_executable(stillpoint_tests
   io/c3d_parser_test.cpp
   io/file_bytes_test.cpp
   io/input_error_test.cpp
+  io/contact_labels_test.cpp
   io/text_format_test.cpp
   io/detection_writer_test.cpp
   io/bvh_kinematics_test.cpp
