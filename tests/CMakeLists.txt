@@ -58,3 +58,16 @@ add_dependencies(stillpoint_tests stillpoint-gltf)  # glTF takes are read throug
 gtest_discover_tests(stillpoint_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(cli)
+
+# The fuzz targets (tests/fuzz) replayed on their seed corpus, without libFuzzer.
+function(fuzz_replay target libs glob)
+  add_executable(${target}_replay fuzz/${target}.cpp fuzz/replay_main.cpp)
+  target_include_directories(${target}_replay PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${target}_replay PRIVATE ${libs})
+  file(GLOB inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${glob})
+  list(SORT inputs)
+  add_test(NAME fuzz_replay.${target} COMMAND ${target}_replay ${inputs})
+endfunction()
+fuzz_replay(take_reader_fuzzer stillpoint_cli "take_*")
+fuzz_replay(compare_fuzzer stillpoint_cli "compare_*")
+fuzz_replay(detection_fuzzer stillpoint_merge "detection_*")

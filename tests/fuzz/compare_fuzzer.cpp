@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -48,7 +49,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size == 0) {
     return 0;
   }
-  const std::string stem = "/dev/shm/stillpoint-fuzz-" + std::to_string(getpid());
+  const std::string stem =
+      (std::filesystem::temp_directory_path() / ("stillpoint-fuzz-" + std::to_string(getpid())))
+          .string();
   const char* bytes = reinterpret_cast<const char*>(data + 1);
   const bool fuzz_report = data[0] % 2 == 0;
   const std::string report =

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
@@ -26,7 +27,9 @@
 namespace {
 
 std::string file_for(const char* ext) {
-  return "/dev/shm/stillpoint-fuzz-" + std::to_string(getpid()) + ext;
+  return (std::filesystem::temp_directory_path() / ("stillpoint-fuzz-" + std::to_string(getpid())))
+             .string() +
+         ext;
 }
 
 void check(int rc, const std::string& err, const std::string& path, const char* command) {
