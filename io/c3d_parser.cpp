@@ -286,15 +286,18 @@ class Reader {
     return s.substr(k);
   }
 
-  // A character array of strings: dims[0] characters each, dims[1] of them.
+  // A character array of strings: dims[0] characters each, dims[1] of them (fewer when a
+  // further dimension is 0 and the parameter holds no bytes: dims 8 x 6 x 0 held none, and
+  // were read past the parameter's data, found by fuzzing).
   std::vector<std::string> strings(const std::string& group, const std::string& name) const {
     std::vector<std::string> out;
     const Parameter* p = find(group, name);
-    if (p == nullptr || p->type != -1 || p->dims.empty()) {
+    if (p == nullptr || p->type != -1 || p->dims.empty() || p->dims[0] == 0) {
       return out;
     }
     const std::size_t width = p->dims[0];
-    const std::size_t count = p->dims.size() > 1 ? p->dims[1] : 1;
+    const std::size_t count =
+        std::min(p->dims.size() > 1 ? p->dims[1] : std::size_t{1}, p->bytes / width);
     for (std::size_t k = 0; k < count; ++k) {
       out.push_back(trimmed(std::string(b_.substr(p->data + k * width, width))));
     }

@@ -143,6 +143,23 @@ TEST(C3dParser, MalformedFilesNameTheByteAndWhatWasExpected) {
       << message(bad_name);
 }
 
+// POINT:LABELS of dimensions 5 x 3 x 0 holds no bytes, so no labels: the points get the
+// default names (it was read past the parameter's data, found by fuzzing).
+TEST(C3dParser, ACharacterArrayWithAnEmptyDimensionHoldsNoStrings) {
+  std::string bytes = test::c3d_file(two_markers());
+  const std::size_t at = bytes.find("LABELS");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t type = at + 6 + 2;  // after the name and the offset of the next entry
+  ASSERT_EQ(static_cast<signed char>(bytes[type]), -1);
+  ASSERT_EQ(bytes[type + 1], 2);  // two dimensions, then the characters
+  bytes[type + 1] = 3;
+  bytes[type + 4] = 0;  // a third dimension of 0, where the first character was
+  const C3dFile f = parse_c3d(bytes, "empty_labels.c3d");
+  ASSERT_EQ(f.labels.size(), 3u);
+  EXPECT_EQ(f.labels[0], "point1");
+  EXPECT_EQ(f.labels[2], "point3");
+}
+
 // Truncated at every length and with bytes changed at random (a fixed seed), a file is read
 // or refused with an InputError: never a crash, a hang or a read outside it (the sanitizer
 // build runs this too).
