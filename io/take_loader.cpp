@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <map>
+#include <new>
 #include <optional>
 #include <sstream>
 #include <utility>
@@ -122,58 +124,69 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
     const std::string ext = lower_extension(path);
     std::size_t frames = 0;
     double frame_time = 0.0;
-    if (ext == ".bvh") {
-      const BvhFile bvh = read_bvh(path, options.threads);
-      frames = bvh.frames;
-      frame_time = bvh.frame_time;
-      per_file.push_back(bvh_objects(bvh, f, options.threads));
-    } else if (ext == ".glb" || ext == ".gltf" || ext == ".fbx") {
-      GltfTake gltf = read_gltf(path, f);
-      frames = gltf.frames;
-      frame_time = gltf.frame_time;
-      per_file.push_back(std::move(gltf.objects));
-      if (!options.unit) {
-        const std::optional<Unit> unit = unit_of_metres(gltf.metres_per_unit);
+    // A reader's own checks throw InputError. Anything else a reader lets escape (a library's
+    // exception on input they let through) is still this file's error, one line naming it.
+    try {
+      if (ext == ".bvh") {
+        const BvhFile bvh = read_bvh(path, options.threads);
+        frames = bvh.frames;
+        frame_time = bvh.frame_time;
+        per_file.push_back(bvh_objects(bvh, f, options.threads));
+      } else if (ext == ".glb" || ext == ".gltf" || ext == ".fbx") {
+        GltfTake gltf = read_gltf(path, f);
+        frames = gltf.frames;
+        frame_time = gltf.frame_time;
+        per_file.push_back(std::move(gltf.objects));
+        if (!options.unit) {
+          const std::optional<Unit> unit = unit_of_metres(gltf.metres_per_unit);
+          if (!unit) {
+            throw InputError(path, 0,
+                             "its unit (" + gltf.unit_reason + ") is none of " + unit_choices() +
+                                 ", expected one of them (or give --unit)");
+          }
+          declare(path, *unit, gltf.unit_reason);
+        }
+        if (take.up.isZero()) {
+          take.up = gltf.up;
+        }
+      } else if (ext == ".c3d") {
+        C3dFile c3d = read_c3d(path);
+        const std::optional<Unit> unit = options.unit ? options.unit : parse_unit(c3d.units);
         if (!unit) {
           throw InputError(path, 0,
-                           "its unit (" + gltf.unit_reason + ") is none of " + unit_choices() +
-                               ", expected one of them (or give --unit)");
+                           "POINT:UNITS is '" + c3d.units + "', expected one of " + unit_choices() +
+                               " (or give --unit)");
         }
-        declare(path, *unit, gltf.unit_reason);
-      }
-      if (take.up.isZero()) {
-        take.up = gltf.up;
-      }
-    } else if (ext == ".c3d") {
-      C3dFile c3d = read_c3d(path);
-      const std::optional<Unit> unit = options.unit ? options.unit : parse_unit(c3d.units);
-      if (!unit) {
+        if (!options.unit) {
+          declare(path, *unit, "POINT:UNITS of the C3D file");
+        }
+        frames = c3d.frames;
+        frame_time = 1.0 / c3d.rate;
+        per_file.push_back(c3d_objects(c3d, f, metres_per_unit(*unit)));
+        if (per_file.back().empty()) {
+          throw InputError(path, 0,
+                           "no markers, expected 3D points seen on some frame that are not model "
+                           "outputs (POINT:ANGLES, FORCES...)");
+        }
+        for (std::size_t k = 0; k < c3d.plate_loads.size(); ++k) {
+          take.force_plates.push_back({f, c3d.plate_numbers[k], std::move(c3d.plate_loads[k])});
+        }
+        if (f == 0) {
+          take.file_first_frame = c3d.first_frame;
+        }
+        if (take.up.isZero()) {
+          take.up = Eigen::Vector3d(c3d.up[0], c3d.up[1], c3d.up[2]);
+        }
+      } else {
         throw InputError(path, 0,
-                         "POINT:UNITS is '" + c3d.units + "', expected one of " + unit_choices() +
-                             " (or give --unit)");
+                         "unsupported file type '" + ext + "', expected " + kTakeFileTypes);
       }
-      if (!options.unit) {
-        declare(path, *unit, "POINT:UNITS of the C3D file");
-      }
-      frames = c3d.frames;
-      frame_time = 1.0 / c3d.rate;
-      per_file.push_back(c3d_objects(c3d, f, metres_per_unit(*unit)));
-      if (per_file.back().empty()) {
-        throw InputError(path, 0,
-                         "no markers, expected 3D points seen on some frame that are not model "
-                         "outputs (POINT:ANGLES, FORCES...)");
-      }
-      for (std::size_t k = 0; k < c3d.plate_loads.size(); ++k) {
-        take.force_plates.push_back({f, c3d.plate_numbers[k], std::move(c3d.plate_loads[k])});
-      }
-      if (f == 0) {
-        take.file_first_frame = c3d.first_frame;
-      }
-      if (take.up.isZero()) {
-        take.up = Eigen::Vector3d(c3d.up[0], c3d.up[1], c3d.up[2]);
-      }
-    } else {
-      throw InputError(path, 0, "unsupported file type '" + ext + "', expected " + kTakeFileTypes);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::bad_alloc&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw InputError(path, 0, std::string("cannot be read (") + e.what() + ")");
     }
     if (!(frame_time >= kMinFrameTime && frame_time <= kMaxFrameTime)) {
       throw InputError(
