@@ -4,7 +4,8 @@
 // The input's first byte picks the file type (even: .bvh, odd: .c3d; glTF and FBX are read by
 // Assimp in a helper process and are not fuzzed here), the rest is the file. The contract
 // checked, beyond the sanitizers' (no crash, no undefined behaviour, no leak): the exit code
-// is 0 or 1, and on 1 the diagnostic is one line naming the file. libFuzzer's -timeout and
+// is 0 or 1, and on 1 the diagnostic is one line naming the file, from the readers' own
+// checks (not an exception they let escape). libFuzzer's -timeout and
 // -rss_limit_mb catch hangs and giant allocations.
 //
 // Built with -DSTILLPOINT_FUZZ=ON and clang (tests/fuzz/README.md).
@@ -34,7 +35,10 @@ std::string file_for(const char* ext) {
 
 void check(int rc, const std::string& err, const std::string& path, const char* command) {
   const bool one_line = !err.empty() && err.find('\n') == err.size() - 1;
-  if (rc == 0 || (rc == 1 && one_line && err.find(path) != std::string::npos)) {
+  // load_take turns an exception a reader let escape into "cannot be read (...)": one line
+  // naming the file for the user, but a fault of the reader for the fuzzer.
+  const bool escaped = err.find(": cannot be read (") != std::string::npos;
+  if (rc == 0 || (rc == 1 && one_line && !escaped && err.find(path) != std::string::npos)) {
     return;
   }
   std::fprintf(stderr, "stillpoint %s: exit code %d, diagnostic:\n%s\n", command, rc, err.c_str());
