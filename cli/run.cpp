@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -9,6 +10,8 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <system_error>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -47,6 +50,15 @@ void add_unit_option(CLI::App& cmd, std::string& unit) {
       ->check(CLI::IsMember({"m", "dm", "cm", "mm", "in", "cmu"}));
 }
 
+// A CLI11 check for counts: digits only, within std::size_t (CLI11 converted "-1" to 2^64 - 1).
+std::string whole_number(const std::string& text) {
+  std::size_t value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return !text.empty() && ec == std::errc() && end == text.data() + text.size()
+             ? std::string()
+             : "expected a whole number, found '" + text + "'";
+}
+
 void add_take_args(CLI::App& cmd, TakeArgs& args) {
   cmd.add_option("files", args.files,
                  "take file(s): BVH, C3D, FBX or glTF (.glb, .gltf); several files form one take, "
@@ -56,7 +68,8 @@ void add_take_args(CLI::App& cmd, TakeArgs& args) {
   cmd.add_option("-o,--output", args.output, "write the report to this file instead of stdout");
   cmd.add_option("--threads", args.threads,
                  "at most this many threads for reading and detection (default: the CPUs "
-                 "this process may use; short takes use one); the results do not depend on it");
+                 "this process may use; short takes use one); the results do not depend on it")
+      ->check(whole_number);
 }
 
 std::optional<Unit> unit_of(const std::string& name) {
@@ -234,7 +247,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
           "take files and folders (searched recursively for .bvh, .c3d, .fbx, .glb, .gltf)")
       ->required();
   batch->add_option("-o,--output", batch_options.output, "JSON Lines output (default stdout)");
-  batch->add_option("-j,--jobs", batch_options.jobs, "parallel takes (default: all cores)");
+  batch->add_option("-j,--jobs", batch_options.jobs, "parallel takes (default: all cores)")
+      ->check(whole_number);
   batch->add_option("--shard", shard,
                     "K/N: only the takes i with i mod N = K (K from 0), for job arrays");
   bool one_file_per_take = false;
@@ -291,9 +305,16 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       batch_options.unit = unit_of(batch_unit);
       batch_options.group_files = !one_file_per_take;
       if (!shard.empty()) {
-        unsigned long k = 0, n = 0;
-        char extra = 0;
-        if (std::sscanf(shard.c_str(), "%lu/%lu%c", &k, &n, &extra) != 2 || n == 0 || k >= n) {
+        // Digits only, each part within std::size_t (sscanf's %lu took "1/-1" as 1 of 2^64 - 1
+        // shards, and saturated numbers too large).
+        const std::size_t slash = shard.find('/');
+        std::size_t k = 0, n = 0;
+        const auto whole = [](std::string_view text, std::size_t& value) {
+          const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+          return !text.empty() && ec == std::errc() && end == text.data() + text.size();
+        };
+        if (slash == std::string::npos || !whole(std::string_view(shard).substr(0, slash), k) ||
+            !whole(std::string_view(shard).substr(slash + 1), n) || n == 0 || k >= n) {
           err << "stillpoint: error: --shard " << shard << ": expected K/N with 0 <= K < N\n";
           return kExitUsage;
         }

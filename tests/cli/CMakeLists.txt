@@ -33,6 +33,8 @@ cli_test(info_help 0 ARGS info --help OUT "Examples")
 cli_test(detect_help 0 ARGS detect --help OUT "Examples")
 cli_test(no_command 2 ARGS "")
 cli_test(bad_unit 2 ARGS info --unit furlong ${take})
+cli_test(negative_threads 2 ARGS detect --threads -1 ${take}
+         ERR "--threads: expected a whole number, found '-1'")
 cli_test(missing_file 1 ARGS info /nonexistent/take.bvh
          ERR "^stillpoint: error: /nonexistent/take.bvh: cannot open")
 cli_test(empty_file 1 ARGS info @INPUT@ INPUT "\n" ERR "input.bvh: empty file")

@@ -197,6 +197,13 @@ TEST(Batch, KeepsEveryGoodTakeAndNamesTheBrokenOne) {
   // Shards partition the takes.
   EXPECT_EQ(batch_takes({dir}, 0, 2).size() + batch_takes({dir}, 1, 2).size(), 4u);
   EXPECT_EQ(run_cli({"batch", dir, "--shard", "2/2"}, &out, &err), kExitUsage);
+  // Not 1 of 2^64 - 1 shards, nor of a saturated number (sscanf's %lu took both).
+  for (const char* odd : {"1/-1", "1/99999999999999999999999", "+1/2", "1/2x"}) {
+    EXPECT_EQ(run_cli({"batch", dir, "--shard", odd}, &out, &err), kExitUsage) << odd;
+    EXPECT_NE(err.find("expected K/N with 0 <= K < N"), std::string::npos) << err;
+  }
+  EXPECT_EQ(run_cli({"batch", dir, "--jobs", "-1"}, &out, &err), kExitUsage);
+  EXPECT_NE(err.find("--jobs: expected a whole number, found '-1'"), std::string::npos) << err;
   EXPECT_THROW(batch_takes({dir + "/missing"}, 0, 1), InputError);
 }
 
