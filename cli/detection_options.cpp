@@ -1,7 +1,9 @@
 #include "cli/detection_options.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <stdexcept>
+#include <system_error>
 
 namespace stillpoint {
 namespace {
@@ -62,10 +64,16 @@ bool finish_detection_options(DetectionOptions& o, std::ostream& err) {
   o.settings.zone_radii.clear();
   for (const std::string& z : o.zones) {
     const std::size_t eq = z.rfind('=');
+    // The whole radius as a decimal number, in any locale (std::stod took "0.1x" as 0.1 and
+    // "0x10" as 16).
     double r = 0.0;
-    try {
-      r = eq == std::string::npos ? 0.0 : std::stod(z.substr(eq + 1));
-    } catch (const std::exception&) {
+    if (eq != std::string::npos) {
+      const char* first = z.data() + eq + 1;
+      const char* last = z.data() + z.size();
+      const auto [end, ec] = std::from_chars(first, last, r);
+      if (ec != std::errc() || end != last) {
+        r = 0.0;
+      }
     }
     if (eq == std::string::npos || eq == 0 || !(r > 0.0)) {
       err << "stillpoint: error: --zone " << z << ": expected NAME=RADIUS in metres\n";

@@ -33,6 +33,8 @@ cli_test(info_help 0 ARGS info --help OUT "Examples")
 cli_test(detect_help 0 ARGS detect --help OUT "Examples")
 cli_test(no_command 2 ARGS "")
 cli_test(bad_unit 2 ARGS info --unit furlong ${take})
+cli_test(zone_radius_with_trailing_text 2 ARGS detect --zone Hips=0.1x ${take}
+         ERR "--zone Hips=0.1x: expected NAME=RADIUS in metres")
 cli_test(negative_threads 2 ARGS detect --threads -1 ${take}
          ERR "--threads: expected a whole number, found '-1'")
 cli_test(missing_file 1 ARGS info /nonexistent/take.bvh
