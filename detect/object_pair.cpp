@@ -31,6 +31,10 @@ std::vector<ObjectPair> select_pairs(const Take& take, const DetectionSettings& 
   for (const std::string& name : settings.objects) {
     examine[lookup(take, name, "--objects")] = true;
   }
+  // A zone radius for no object of the take is a misspelt name, not a setting to ignore.
+  for (const auto& zone : settings.zone_radii) {
+    lookup(take, zone.first, "--zone");
+  }
   bool world = settings.references.empty();
   bool all = false;
   std::vector<bool> reference(n, false);

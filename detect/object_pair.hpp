@@ -23,7 +23,8 @@ struct ObjectPair {
 // then world before objects, then by reference index. Default references: the world and every
 // prop. "all": the world and every other object, each unordered pair of objects once (the
 // object is the later one in take order, so a child is examined against its parent). An
-// object is never its own reference. Throws std::invalid_argument for an unknown name, and
+// object is never its own reference. Throws std::invalid_argument for an unknown name (in
+// objects, references or zone_radii), and
 // std::length_error naming the take's first file for more than kMaxPairs pairs (a file of
 // thousands of one-joint ROOTs, each a prop: every object against every prop), before
 // allocating any.

@@ -58,6 +58,18 @@ TEST(ObjectPair, NamedSelectionsAndUnknownNames) {
   EXPECT_EQ(pairs[0].reference, 0u);
   s.objects = {"Tail"};
   EXPECT_THROW(select_pairs(small_take(), s), std::invalid_argument);
+  // A zone radius for an object the take does not have (it was ignored).
+  s.objects = {"Foot"};
+  s.zone_radii = {{"Foot", 0.2}};
+  EXPECT_EQ(select_pairs(small_take(), s).size(), 1u);
+  s.zone_radii = {{"Tail", 0.2}};
+  try {
+    select_pairs(small_take(), s);
+    ADD_FAILURE() << "no error for --zone Tail";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown object 'Tail' in --zone"), std::string::npos)
+        << e.what();
+  }
 }
 
 // Thousands of one-joint ROOTs are as many props, each a reference for every object: past
