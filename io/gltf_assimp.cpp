@@ -308,10 +308,21 @@ GltfTake read_gltf_assimp(const std::string& path) {
     }
     return found;
   };
+  // Poses for every object on every frame of the grid: a small file can declare many bones
+  // and keys far apart in time, so the poses are bounded by what its keys describe (64 poses
+  // a key, at least 2^21 poses, 192 MiB) before any is allocated.
+  const std::size_t max_poses = std::max<std::size_t>(64 * key_times.size(), std::size_t{1} << 21);
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const std::string name = nodes[i]->mName.C_Str();
     if (is_fbx_chain_helper(name) || (animated.count(name) == 0 && bones.count(name) == 0)) {
       continue;
+    }
+    if (out.objects.size() + 1 > max_poses / out.frames) {
+      throw InputError(path, 0,
+                       "more than " + std::to_string(max_poses / out.frames) + " objects over " +
+                           std::to_string(out.frames) +
+                           " frames, expected at most 64 poses for each of its " +
+                           std::to_string(key_times.size()) + " keys");
     }
     const int parent = object_above(i);
     object_of[i] = static_cast<int>(out.objects.size());

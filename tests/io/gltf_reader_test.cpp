@@ -34,16 +34,26 @@ std::string base64(const std::vector<float>& values) {
   return out;
 }
 
-// One node, "Box", whose translation is keyed at `times` (seconds) to (x, 0, 0), linearly.
-std::string box_gltf(const std::vector<float>& times, const std::vector<float>& xs) {
+// `boxes` nodes, "Box" (one) or "Box0", "Box1", ..., whose translations are keyed at `times`
+// (seconds) to (x, 0, 0), linearly, all by one sampler.
+std::string box_gltf(const std::vector<float>& times, const std::vector<float>& xs, int boxes = 1) {
   std::vector<float> data = times;
   for (const float x : xs) {
     data.insert(data.end(), {x, 0.0f, 0.0f});
   }
   const std::size_t n = times.size();
   const std::string count = std::to_string(n);
-  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
-         R"("nodes":[{"name":"Box"}],)"
+  std::string scene_nodes, nodes, channels;
+  for (int k = 0; k < boxes; ++k) {
+    const std::string i = std::to_string(k);
+    scene_nodes += (k ? "," : "") + i;
+    nodes += std::string(k ? "," : "") + R"({"name":"Box)" + (boxes > 1 ? i : "") + R"("})";
+    channels += std::string(k ? "," : "") + R"({"sampler":0,"target":{"node":)" + i +
+                R"(,"path":"translation"}})";
+  }
+  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[)" + scene_nodes +
+         R"(]}],"nodes":[)" + nodes +
+         "],"
          R"("buffers":[{"byteLength":)" +
          std::to_string(data.size() * 4) + R"(,"uri":"data:application/octet-stream;base64,)" +
          base64(data) + R"("}],)" + R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":)" +
@@ -54,8 +64,8 @@ std::string box_gltf(const std::vector<float>& times, const std::vector<float>& 
          std::to_string(times.back()) + R"(]},)" +
          R"({"bufferView":1,"componentType":5126,"count":)" + count +
          R"(,"type":"VEC3"}],)"
-         R"("animations":[{"channels":[{"sampler":0,"target":{"node":0,"path":"translation"}}],)"
-         R"("samplers":[{"input":0,"output":1,"interpolation":"LINEAR"}]}]})";
+         R"("animations":[{"channels":[)" +
+         channels + "]," + R"("samplers":[{"input":0,"output":1,"interpolation":"LINEAR"}]}]})";
 }
 
 TEST(GltfReader, SkippedKeysAreFramesOfTheKeysGrid) {
@@ -81,6 +91,22 @@ TEST(GltfReader, KeysOffAnyFrameGridAreAnError) {
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("no regular grid"), std::string::npos) << e.what();
+  }
+}
+
+// Three keys, 1 ms and then 100 s apart, make a grid of 100 001 frames; thirty nodes on it
+// would be 3 million poses (290 MiB) from a file of 2 KB: refused before they are made.
+TEST(GltfReader, PosesAreBoundedByWhatTheKeysDescribe) {
+  const test::TempFile few(box_gltf({0.0f, 0.001f, 100.0f}, {0, 1, 2}, 2), "few.gltf");
+  EXPECT_EQ(read_gltf(few.path(), 0).frames, 100001u);  // 200 002 poses: within the bound
+  const test::TempFile many(box_gltf({0.0f, 0.001f, 100.0f}, {0, 1, 2}, 30), "many.gltf");
+  try {
+    read_gltf(many.path(), 0);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than 20 objects over 100001 frames"),
+              std::string::npos)
+        << e.what();
   }
 }
 
