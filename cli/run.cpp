@@ -50,13 +50,17 @@ void add_unit_option(CLI::App& cmd, std::string& unit) {
       ->check(CLI::IsMember({"m", "dm", "cm", "mm", "in", "cmu"}));
 }
 
-// A CLI11 check for counts: digits only, within std::size_t (CLI11 converted "-1" to 2^64 - 1).
+// A count: digits only, within std::size_t (CLI11 converted "-1" to 2^64 - 1, and sscanf's
+// %lu too, and saturated numbers too large).
+bool parse_count(std::string_view text, std::size_t& value) {
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return !text.empty() && ec == std::errc() && end == text.data() + text.size();
+}
+
+// parse_count as a CLI11 check.
 std::string whole_number(const std::string& text) {
   std::size_t value = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  return !text.empty() && ec == std::errc() && end == text.data() + text.size()
-             ? std::string()
-             : "expected a whole number, found '" + text + "'";
+  return parse_count(text, value) ? std::string() : "expected a whole number, found '" + text + "'";
 }
 
 void add_take_args(CLI::App& cmd, TakeArgs& args) {
@@ -305,16 +309,11 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       batch_options.unit = unit_of(batch_unit);
       batch_options.group_files = !one_file_per_take;
       if (!shard.empty()) {
-        // Digits only, each part within std::size_t (sscanf's %lu took "1/-1" as 1 of 2^64 - 1
-        // shards, and saturated numbers too large).
         const std::size_t slash = shard.find('/');
         std::size_t k = 0, n = 0;
-        const auto whole = [](std::string_view text, std::size_t& value) {
-          const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-          return !text.empty() && ec == std::errc() && end == text.data() + text.size();
-        };
-        if (slash == std::string::npos || !whole(std::string_view(shard).substr(0, slash), k) ||
-            !whole(std::string_view(shard).substr(slash + 1), n) || n == 0 || k >= n) {
+        if (slash == std::string::npos ||
+            !parse_count(std::string_view(shard).substr(0, slash), k) ||
+            !parse_count(std::string_view(shard).substr(slash + 1), n) || n == 0 || k >= n) {
           err << "stillpoint: error: --shard " << shard << ": expected K/N with 0 <= K < N\n";
           return kExitUsage;
         }

@@ -1,9 +1,9 @@
 #include "io/contact_comparison.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -40,10 +40,7 @@ nlohmann::ordered_json error_json(const SignedError& e, double scale) {
 }  // namespace
 
 Comparison compare_contacts(const ContactLabels& reference, const ContactLabels& labels) {
-  if (reference.frames != labels.frames) {
-    throw std::invalid_argument("the labels have " + std::to_string(labels.frames) +
-                                " frames, the report " + std::to_string(reference.frames));
-  }
+  assert(reference.frames == labels.frames);
   Comparison out;
   out.fps = reference.fps;
   for (std::size_t k = 0; k < labels.names.size(); ++k) {

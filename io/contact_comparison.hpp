@@ -36,7 +36,8 @@ struct Comparison {
 
 // Compares `labels` with `reference` frame by frame, for each label name the reference has.
 // A label run is matched to the reference run it overlaps most (each reference run at most
-// once). Throws std::invalid_argument when the frame counts differ.
+// once). The two have the same frame count (the caller checks it, naming the file that
+// differs).
 Comparison compare_contacts(const ContactLabels& reference, const ContactLabels& labels);
 
 void write_comparison_text(std::ostream& out, const Comparison& c);

@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <fstream>
 #include <map>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -73,8 +72,9 @@ std::size_t whole_number(const nlohmann::json& v, const std::string& path, const
 }
 
 // The most contact labels a report gives, names times frames (128 MiB as bits): a report's
-// frame count is a claim its size does not bound, so it is checked before anything is
-// allocated. A 31-segment skeleton may have 34 million frames, 79 hours at 120 fps.
+// frame count is a claim its size does not bound, so it is checked before the labels are
+// allocated (the intervals before them are as many as the report's constraints). A 31-segment
+// skeleton may have 34 million frames, 80 hours at 120 fps.
 constexpr std::size_t kMaxNameFrames = std::size_t{1} << 30;
 
 }  // namespace
@@ -148,18 +148,6 @@ ContactLabels read_report_contacts(const std::string& path) {
     if (labels.frames == 0 || labels.frames > (std::size_t{1} << 31)) {
       throw InputError(path, 0, "expected a frame count from 1 to 2^31");
     }
-    std::set<std::string> world_names;
-    for (const auto& c : j["constraints"]) {
-      if (c.at("reference").get<std::string>() == "world") {
-        world_names.insert(c.at("object").get<std::string>());
-      }
-    }
-    if (world_names.size() > kMaxNameFrames / labels.frames) {
-      throw InputError(path, 0,
-                       "expected at most 2^30 contact labels, found " +
-                           std::to_string(world_names.size()) + " objects with constraints over " +
-                           std::to_string(labels.frames) + " frames");
-    }
     // Intervals by object, in the order objects first appear; merged before the frames are
     // marked, so that overlapping constraints cost their union (many constraints over a long
     // take would otherwise mark the same frames again and again).
@@ -182,6 +170,12 @@ ContactLabels read_report_contacts(const std::string& path) {
         intervals.emplace_back();
       }
       intervals[it->second].emplace_back(s, e);
+    }
+    if (labels.names.size() > kMaxNameFrames / labels.frames) {
+      throw InputError(path, 0,
+                       "expected at most 2^30 contact labels, found " +
+                           std::to_string(labels.names.size()) + " objects with constraints over " +
+                           std::to_string(labels.frames) + " frames");
     }
     for (auto& v : intervals) {
       std::sort(v.begin(), v.end());

@@ -1,22 +1,19 @@
 // libFuzzer target: `stillpoint compare` on a report or a labels file of any bytes, in
 // process. The input's first byte picks which file is fuzzed (even: the JSON report, odd: the
 // contact labels CSV); the other is a valid one, the seeds'. The contract checked is
-// take_reader_fuzzer's: exit code 0 or 1, and on 1 one line naming the file.
+// take_reader_fuzzer's (fuzz_contract.hpp): exit code 0 or 1, and on 1 one line naming the
+// file.
 //
 // Built with -DSTILLPOINT_FUZZ=ON and clang (tests/fuzz/README.md).
-
-#include <unistd.h>
 
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 
 #include "cli/run.hpp"
+#include "tests/fuzz/fuzz_contract.hpp"
 
 namespace {
 
@@ -37,41 +34,30 @@ std::string labels_csv() {
   return s;
 }
 
-std::string write(const std::string& path, const char* bytes, std::size_t size) {
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  f.write(bytes, static_cast<std::streamsize>(size));
-  return path;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) {
     return 0;
   }
-  const std::string stem =
-      (std::filesystem::temp_directory_path() / ("stillpoint-fuzz-" + std::to_string(getpid())))
-          .string();
+  const std::string stem = stillpoint::fuzz::temp_file("");
   const char* bytes = reinterpret_cast<const char*>(data + 1);
   const bool fuzz_report = data[0] % 2 == 0;
   const std::string report =
-      fuzz_report ? write(stem + ".json", bytes, size - 1)
-                  : write(stem + ".json", kReport, std::char_traits<char>::length(kReport));
+      fuzz_report ? stillpoint::fuzz::write_file(stem + ".json", bytes, size - 1)
+                  : stillpoint::fuzz::write_file(stem + ".json", kReport,
+                                                 std::char_traits<char>::length(kReport));
   static const std::string kLabels = labels_csv();
-  const std::string labels = fuzz_report ? write(stem + ".csv", kLabels.data(), kLabels.size())
-                                         : write(stem + ".csv", bytes, size - 1);
+  const std::string labels =
+      fuzz_report ? stillpoint::fuzz::write_file(stem + ".csv", kLabels.data(), kLabels.size())
+                  : stillpoint::fuzz::write_file(stem + ".csv", bytes, size - 1);
   const std::string& fuzzed = fuzz_report ? report : labels;
   for (const char* format : {"text", "json"}) {
     const char* argv[] = {"stillpoint",   "compare",  report.c_str(),
                           labels.c_str(), "--format", format};
     std::ostringstream out, err;
     const int rc = stillpoint::run(6, argv, out, err);
-    const std::string e = err.str();
-    const bool one_line = !e.empty() && e.find('\n') == e.size() - 1;
-    if (!(rc == 0 || (rc == 1 && one_line && e.find(fuzzed) != std::string::npos))) {
-      std::fprintf(stderr, "stillpoint compare: exit code %d, diagnostic:\n%s\n", rc, e.c_str());
-      std::abort();
-    }
+    stillpoint::fuzz::expect_exit_contract(rc, err.str(), fuzzed, "compare");
   }
   std::remove(report.c_str());
   std::remove(labels.c_str());

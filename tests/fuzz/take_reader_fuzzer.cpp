@@ -10,40 +10,18 @@
 //
 // Built with -DSTILLPOINT_FUZZ=ON and clang (tests/fuzz/README.md).
 
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli/run.hpp"
+#include "tests/fuzz/fuzz_contract.hpp"
 
 namespace {
-
-std::string file_for(const char* ext) {
-  return (std::filesystem::temp_directory_path() / ("stillpoint-fuzz-" + std::to_string(getpid())))
-             .string() +
-         ext;
-}
-
-void check(int rc, const std::string& err, const std::string& path, const char* command) {
-  const bool one_line = !err.empty() && err.find('\n') == err.size() - 1;
-  // load_take turns an exception a reader let escape into "cannot be read (...)": one line
-  // naming the file for the user, but a fault of the reader for the fuzzer.
-  const bool escaped = err.find(": cannot be read (") != std::string::npos;
-  if (rc == 0 || (rc == 1 && one_line && !escaped && err.find(path) != std::string::npos)) {
-    return;
-  }
-  std::fprintf(stderr, "stillpoint %s: exit code %d, diagnostic:\n%s\n", command, rc, err.c_str());
-  std::abort();
-}
 
 void run_command(const std::string& path, std::initializer_list<const char*> args) {
   std::vector<const char*> argv = {"stillpoint"};
@@ -51,7 +29,7 @@ void run_command(const std::string& path, std::initializer_list<const char*> arg
   argv.push_back(path.c_str());
   std::ostringstream out, err;
   const int rc = stillpoint::run(static_cast<int>(argv.size()), argv.data(), out, err);
-  check(rc, err.str(), path, argv[1]);
+  stillpoint::fuzz::expect_exit_contract(rc, err.str(), path, argv[1]);
 }
 
 }  // namespace
@@ -60,11 +38,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size == 0) {
     return 0;
   }
-  const std::string path = file_for(data[0] % 2 == 0 ? ".bvh" : ".c3d");
-  {
-    std::ofstream f(path, std::ios::binary | std::ios::trunc);
-    f.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
-  }
+  const std::string path = stillpoint::fuzz::temp_file(data[0] % 2 == 0 ? ".bvh" : ".c3d");
+  stillpoint::fuzz::write_file(path, reinterpret_cast<const char*>(data + 1), size - 1);
   run_command(path, {"info", "--threads", "1"});
   run_command(path, {"detect", "--threads", "1"});
   run_command(path, {"detect", "--threads", "2", "--format", "json", "--references", "all"});

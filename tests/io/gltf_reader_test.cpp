@@ -95,7 +95,7 @@ TEST(GltfReader, KeysOffAnyFrameGridAreAnError) {
 }
 
 // Three keys, 1 ms and then 100 s apart, make a grid of 100 001 frames; thirty nodes on it
-// would be 3 million poses (290 MiB) from a file of 2 KB: refused before they are made.
+// would be 3 million poses (275 MiB) from a file of 3 KB: refused before they are made.
 TEST(GltfReader, PosesAreBoundedByWhatTheKeysDescribe) {
   const test::TempFile few(box_gltf({0.0f, 0.001f, 100.0f}, {0, 1, 2}, 2), "few.gltf");
   EXPECT_EQ(read_gltf(few.path(), 0).frames, 100001u);  // 200 002 poses: within the bound

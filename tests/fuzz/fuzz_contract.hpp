@@ -1,0 +1,45 @@
+#pragma once
+// What the command-line fuzz targets share: where and how they write the file they fuzz, and
+// the contract a run of the program must keep on it.
+
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace stillpoint::fuzz {
+
+// A file of this process in the temporary directory, ending in `suffix`.
+inline std::string temp_file(const std::string& suffix) {
+  return (std::filesystem::temp_directory_path() / ("stillpoint-fuzz-" + std::to_string(getpid())))
+             .string() +
+         suffix;
+}
+
+// Writes `size` bytes to `path`, replacing it; returns `path`.
+inline std::string write_file(const std::string& path, const char* bytes, std::size_t size) {
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  f.write(bytes, static_cast<std::streamsize>(size));
+  return path;
+}
+
+// Aborts (a fault for libFuzzer) unless the run succeeded, or failed with exit code 1 and one
+// line naming `path` from a reader's own checks: load_take reports an exception a reader let
+// escape as "cannot be read (...)", one line naming the file for the user, but a fault of
+// the reader here.
+inline void expect_exit_contract(int rc, const std::string& err, const std::string& path,
+                                 const char* command) {
+  const bool one_line = !err.empty() && err.find('\n') == err.size() - 1;
+  const bool escaped = err.find(": cannot be read (") != std::string::npos;
+  if (rc == 0 || (rc == 1 && one_line && !escaped && err.find(path) != std::string::npos)) {
+    return;
+  }
+  std::fprintf(stderr, "stillpoint %s: exit code %d, diagnostic:\n%s\n", command, rc, err.c_str());
+  std::abort();
+}
+
+}  // namespace stillpoint::fuzz
