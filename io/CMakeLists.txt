@@ -9,6 +9,7 @@ add_library(stillpoint_io STATIC
   contact_labels.cpp
   detection_writer.cpp
   file_bytes.cpp
+  frame_grid.cpp
   gltf_reader.cpp
   gltf_stream.cpp
   html_report_writer.cpp

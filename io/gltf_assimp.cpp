@@ -16,6 +16,7 @@
 #include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
 
+#include "io/frame_grid.hpp"
 #include "io/input_error.hpp"
 #include "kernel/slerp.hpp"
 
@@ -49,50 +50,6 @@ void append_key_times(const Key* keys, unsigned n, double tps, std::vector<doubl
   for (unsigned k = 0; n > 1 && k < n; ++k) {
     out.push_back(seconds(keys[k].mTime, tps));
   }
-}
-
-// The frames of a take from the key times of all its channels (seconds, any order): the
-// grid first + k * dt on which every key lies, dt the smallest spacing of distinct times, to
-// 1 % of dt. A channel may skip frames (exporters drop keys an interpolation restores); the
-// frame times are the keys' own where a key falls on the frame. Empty when the keys lie on
-// no such grid, or when it would have over 100 000 frames and over 64 per distinct key time
-// (a bound on what a file of that many keys can ask to allocate).
-std::vector<double> frame_grid(std::vector<double> keys) {
-  std::sort(keys.begin(), keys.end());
-  std::vector<double> distinct;
-  for (const double t : keys) {
-    // Times two float32 steps apart or less are one (channels may round a frame's time
-    // differently).
-    if (distinct.empty() || t - distinct.back() > std::max(1e-9, 2.4e-7 * std::abs(t))) {
-      distinct.push_back(t);
-    }
-  }
-  if (distinct.size() < 2) {
-    return {};
-  }
-  double dt = INFINITY;
-  for (std::size_t k = 1; k < distinct.size(); ++k) {
-    dt = std::min(dt, distinct[k] - distinct[k - 1]);
-  }
-  const double first = distinct.front();
-  const double span = (distinct.back() - first) / dt;
-  if (!(span <= std::max(64.0 * static_cast<double>(distinct.size()), 100000.0))) {
-    return {};
-  }
-  const auto last = static_cast<std::size_t>(std::llround(span));
-  dt = (distinct.back() - first) / static_cast<double>(last);  // the grid, fitted end to end
-  std::vector<double> grid(last + 1);
-  for (std::size_t k = 0; k <= last; ++k) {
-    grid[k] = first + static_cast<double>(k) * dt;
-  }
-  for (const double t : distinct) {
-    const auto k = static_cast<std::size_t>(std::llround((t - first) / dt));
-    if (k > last || std::abs(t - grid[k]) > 0.01 * dt) {
-      return {};
-    }
-    grid[k] = t;
-  }
-  return grid;
 }
 
 template <class Key>
