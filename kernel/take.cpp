@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <optional>
 
 #include "kernel/order_statistics.hpp"
 
@@ -56,43 +57,58 @@ void mark_detached_props(std::vector<Object>& objects) {
       subtree[*objects[i].parent] += subtree[i];
     }
   }
-  std::vector<char> detached(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Object& o = objects[i];
-    if (!o.parent || o.fixed_offset || subtree[i] > kMaxPropParts || o.world.empty()) {
-      continue;
-    }
-    const std::vector<RigidTransform>& parent = objects[*o.parent].world;
-    if (parent.size() != o.world.size()) {
-      continue;
-    }
-    // One pass for the largest change and the range of lengths; the median is taken only
-    // when they do not decide (it lies within [shortest, longest]).
-    const auto offset = [&](std::size_t f) -> Eigen::Vector3d {
-      return parent[f].rotation.transpose() * (o.world[f].translation - parent[f].translation);
-    };
-    const Eigen::Vector3d first = offset(0);
+  // Per measured object, the largest change of its offset from its parent and the range of
+  // the offset's lengths, in one pass; the median is taken only when they do not decide (it
+  // lies within [shortest, longest]).
+  struct Offsets {
     double change = 0.0;
     double shortest = INFINITY;
     double longest = 0.0;
-    for (std::size_t f = 0; f < o.world.size(); ++f) {
-      const Eigen::Vector3d v = offset(f);
-      change = std::max(change, (v - first).norm());
-      shortest = std::min(shortest, v.norm());
-      longest = std::max(longest, v.norm());
-    }
-    if (change <= kDetachedOffsetChange * shortest) {
+  };
+  std::vector<std::optional<Offsets>> measured(n);
+  double longest_bone = 0.0;  // the largest shortest offset: the rig's longest bone
+  const auto offset = [&](std::size_t i, std::size_t f) -> Eigen::Vector3d {
+    const RigidTransform& parent = objects[*objects[i].parent].world[f];
+    return parent.rotation.transpose() * (objects[i].world[f].translation - parent.translation);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const Object& o = objects[i];
+    if (!o.parent || o.fixed_offset || subtree[i] > kMaxPropParts || o.world.empty() ||
+        objects[*o.parent].world.size() != o.world.size()) {
       continue;
     }
-    if (change > kDetachedOffsetChange * longest) {
+    Offsets m;
+    const Eigen::Vector3d first = offset(i, 0);
+    for (std::size_t f = 0; f < o.world.size(); ++f) {
+      const Eigen::Vector3d v = offset(i, f);
+      m.change = std::max(m.change, (v - first).norm());
+      m.shortest = std::min(m.shortest, v.norm());
+      m.longest = std::max(m.longest, v.norm());
+    }
+    longest_bone = std::max(longest_bone, m.shortest);
+    measured[i] = m;
+  }
+  std::vector<char> detached(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!measured[i]) {
+      continue;
+    }
+    const Offsets& m = *measured[i];
+    // A zero-length bone's offset is rounding (a BVH end joint on its parent's, written by
+    // a program that keys every bone's translation), however large its change relative to it.
+    if (m.change <= kDetachedOffsetChange * m.shortest ||
+        m.change <= kDetachedFloor * longest_bone) {
+      continue;
+    }
+    if (m.change > kDetachedOffsetChange * m.longest) {
       detached[i] = 1;
       continue;
     }
-    std::vector<double> length(o.world.size());
-    for (std::size_t f = 0; f < o.world.size(); ++f) {
-      length[f] = offset(f).norm();
+    std::vector<double> length(objects[i].world.size());
+    for (std::size_t f = 0; f < length.size(); ++f) {
+      length[f] = offset(i, f).norm();
     }
-    detached[i] = change > kDetachedOffsetChange * nth_smallest(length, length.size() / 2);
+    detached[i] = m.change > kDetachedOffsetChange * nth_smallest(length, length.size() / 2);
   }
   // A detached object's subtree (parents come before their children).
   for (std::size_t i = 0; i < n; ++i) {

@@ -113,12 +113,16 @@ void mark_props(std::vector<Object>& objects);
 // repeat the OFFSET), a ball carried in a skeleton's hierarchy does not.
 constexpr double kDetachedOffsetChange = 0.2;
 
+// Nor is a joint whose offset changes by at most this fraction of the rig's longest bone (the
+// largest shortest offset of a measured joint): that is rounding of a bone of zero length.
+constexpr double kDetachedFloor = 0.01;
+
 // Sets `prop` on every object of a subtree of at most kMaxPropParts objects whose root is a
 // child object that is detached from its parent (kDetachedOffsetChange, measured on the world
-// poses): a prop written inside a skeleton's hierarchy, such as a ball under the hips with
-// channels of its own. A detached joint with a larger subtree carries a skeleton (the hips
-// under a ground-level root that stays put) and is left alone. Objects with fixed_offset are
-// not measured.
+// poses, and by more than kDetachedFloor of the longest bone): a prop written inside a
+// skeleton's hierarchy, such as a ball under the hips with channels of its own. A detached joint
+// with a larger subtree carries a skeleton (the hips under a ground-level root that stays put) and
+// is left alone. Objects with fixed_offset are not measured.
 void mark_detached_props(std::vector<Object>& objects);
 
 // Index of the object called `name`, or nullopt.

@@ -149,6 +149,23 @@ TEST(Take, DetachedJointsWithSmallSubtreesAreProps) {
   EXPECT_EQ(props(ball), std::vector<bool>(5, false));
 }
 
+TEST(Take, AZeroLengthBoneWithRoundingIsNoProp) {
+  // Hips (0), a 40-unit thigh (1), and an end joint (2) on the thigh's own position, keyed by
+  // its exporter with float rounding: its offset "changes" by 1e-6 units, far more than 20 %
+  // of its length (0 to 1e-6), far less than 1 % of the thigh. The same joint thrown 5 units
+  // away over the take is a prop.
+  for (const double away : {1e-6, 5.0}) {
+    std::vector<Object> leg =
+        posed({-1, 0, 1}, 20, [&](std::size_t k, std::size_t f) -> Eigen::Vector3d {
+          const double t = static_cast<double>(f);
+          const double up[] = {100.0, 60.0, 60.0 + (f % 2 == 1 ? away * t / 19.0 : 0.0)};
+          return Eigen::Vector3d(t, up[k], 0.0);
+        });
+    mark_detached_props(leg);
+    EXPECT_EQ(props(leg), (std::vector<bool>{false, false, away > 1.0})) << away;
+  }
+}
+
 TEST(Take, ForcePlateLoadedFrames) {
   ForcePlate plate;
   plate.load = {0, 25, 30, 5, 21, 20, 40};
