@@ -37,6 +37,8 @@ add_executable(stillpoint_tests
   io/gltf_reader_test.cpp
   io/gltf_stream_test.cpp
   io/fbx_reader_test.cpp
+  io/fbx_blender_test.cpp
+  io/frame_grid_test.cpp
   io/shared_takes_test.cpp
   cli/run_test.cpp
   cli/compare_batch_test.cpp
