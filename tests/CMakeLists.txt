@@ -37,7 +37,7 @@ add_executable(stillpoint_tests
   io/gltf_reader_test.cpp
   io/gltf_stream_test.cpp
   io/fbx_reader_test.cpp
-  io/fbx_blender_test.cpp
+  io/blender_export_test.cpp
   io/frame_grid_test.cpp
   io/shared_takes_test.cpp
   cli/run_test.cpp

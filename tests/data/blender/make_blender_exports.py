@@ -1,13 +1,15 @@
-"""Makes tests/data/blender/cmu_131_01_ball_blender.fbx: a binary FBX, as Blender writes it, of the
-bundled CMU take's first 240 frames with a ball (a prop) that rests, is carried in the right
-hand, then rests again. The known constraints it holds are in tests/io/fbx_blender_test.cpp.
+"""Makes tests/data/blender/cmu_131_01_ball_blender.fbx and .glb: a binary FBX and a GLB, as
+Blender writes them, of the bundled CMU take's first 240 frames with a ball (a prop) that
+rests, is carried in the right hand, then rests again. The known constraints they hold are in
+tests/io/blender_export_test.cpp.
 
-Not run by the tests (Blender is not a dependency); run once, by hand, to remake the file:
-  blender -b --factory-startup --python tests/data/blender/make_blender_fbx.py
+Not run by the tests (Blender is not a dependency); run once, by hand, to remake the files:
+  blender -b --factory-startup --python tests/data/blender/make_blender_exports.py
 
 Blender 3.4 (Debian 12's). The BVH is imported in metres (one CMU unit is 1/0.45 inch), at
-120 fps; the armature and the ball are baked on every frame (no curve simplification) and
-written with Blender's default axes (Y up, -Z forward) and unit scale (centimetres).
+120 fps; for the FBX, the armature and the ball are baked on every frame (no curve
+simplification) and written with Blender's default axes (Y up, -Z forward) and unit scale
+(centimetres).
 """
 import builtins
 import os
@@ -38,6 +40,12 @@ bpy.ops.import_anim.bvh(filepath=TAKE, global_scale=CMU_UNIT, frame_start=1,
 armature = bpy.context.object
 scene.frame_start = 1
 scene.frame_end = FRAMES
+# The take's keys after frame 240 dropped (the glTF exporter writes a whole action).
+for curve in armature.animation_data.action.fcurves:
+    for point in reversed(curve.keyframe_points):
+        if point.co.x > FRAMES:
+            curve.keyframe_points.remove(point, fast=True)
+    curve.update()
 
 # The ball's pose in the right hand: 8 cm along the hand bone's own Y (its length axis) and
 # 5 cm to its side, kept while carried.
@@ -68,3 +76,10 @@ bpy.ops.export_scene.fbx(filepath=OUT, use_selection=False,
                          bake_anim_force_startend_keying=True, bake_anim_step=1.0,
                          bake_anim_simplify_factor=0.0)
 print("wrote", OUT, os.path.getsize(OUT), "bytes")
+
+# The same scene as glTF binary, by Blender's glTF exporter with its defaults (keys sampled
+# on every frame, then those an interpolation restores dropped).
+GLB = os.path.join(HERE, "cmu_131_01_ball_blender.glb")
+bpy.ops.export_scene.gltf(filepath=GLB, export_format="GLB", export_animations=True,
+                          export_frame_range=True, export_force_sampling=True)
+print("wrote", GLB, os.path.getsize(GLB), "bytes")

@@ -1,12 +1,14 @@
-// A binary FBX as Blender writes it (tests/data/blender/make_blender_fbx.py): the bundled CMU
-// take's frames 0-239, imported into Blender in metres and exported in centimetres with Y up, with
-// a ball that rests until frame 80, is carried in the right hand ("rhand") to frame 180, and rests
-// again. The skeleton must read back as the BVH does, and the ball's constraints must be found
-// where they were made.
+// Takes as Blender writes them (tests/data/blender/make_blender_exports.py): the bundled CMU
+// take's frames 0-239, imported into Blender in metres, with a ball that rests until frame 80,
+// is carried in the right hand ("rhand") to frame 180, and rests again; exported as binary FBX
+// (centimetres, Y up, every frame baked) and as GLB (metres; keys an interpolation restores
+// dropped). The skeleton must read back as the BVH does, and the ball's constraints must be
+// found where they were made.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -21,21 +23,29 @@ constexpr std::size_t kFrames = 240;
 constexpr std::size_t kGrab = 80;
 constexpr std::size_t kRelease = 180;
 
-std::string blender_fbx() {
-  return std::string(STILLPOINT_TEST_DATA) + "/blender/cmu_131_01_ball_blender.fbx";
-}
+class BlenderExport : public ::testing::TestWithParam<const char*> {
+ protected:
+  // The take of the file with extension GetParam(), read once per file.
+  const Take& take() const {
+    static std::map<std::string, Take> takes;
+    const std::string path =
+        std::string(STILLPOINT_TEST_DATA) + "/blender/cmu_131_01_ball_blender." + GetParam();
+    auto it = takes.find(path);
+    if (it == takes.end()) {
+      it = takes.emplace(path, load_take({path})).first;
+    }
+    return it->second;
+  }
+};
 
-const Take& fbx_take() {
-  static const Take take = load_take({blender_fbx()});
-  return take;
-}
+INSTANTIATE_TEST_SUITE_P(FbxAndGlb, BlenderExport, ::testing::Values("fbx", "glb"));
 
-TEST(FbxBlender, ReadsFramesUnitAndTheBallAsTheOnlyProp) {
-  // Blender writes some keys of a bone 0.01 frame before their frame: one grid still.
-  const Take& take = fbx_take();
+TEST_P(BlenderExport, ReadsFramesUnitAndTheBallAsTheOnlyProp) {
+  // Blender's FBX export keys one bone 0.0098 frame before frame 192 as well: one grid still.
+  const Take& take = this->take();
   EXPECT_EQ(take.frames, kFrames);
   EXPECT_DOUBLE_EQ(take.fps, 120.0);
-  EXPECT_EQ(take.unit, Unit::cm);
+  EXPECT_EQ(take.unit, std::string(GetParam()) == "fbx" ? Unit::cm : Unit::m);
   EXPECT_FALSE(take.unit_guessed);
   // The CMU skeleton's zero-length bones (lhand on LeftWrist, LThumb...), keyed by Blender
   // with float rounding, are bones, not props detached from their parents.
@@ -44,8 +54,8 @@ TEST(FbxBlender, ReadsFramesUnitAndTheBallAsTheOnlyProp) {
   }
 }
 
-TEST(FbxBlender, JointsAreWhereTheBvhPutsThem) {
-  const Take& fbx = fbx_take();
+TEST_P(BlenderExport, JointsAreWhereTheBvhPutsThem) {
+  const Take& fbx = take();
   const Take bvh = load_take({test::bundled_take()});
   std::size_t joints = 0;
   for (const Object& b : bvh.objects) {
@@ -58,15 +68,15 @@ TEST(FbxBlender, JointsAreWhereTheBvhPutsThem) {
                                f.world[j].translation * fbx.metres_per_unit)
                                   .norm());
     }
-    // Blender keeps its curves in float32: about 1e-7 of 2 m.
+    // FBX and glTF keep keys in float32: about 1e-7 of 2 m.
     EXPECT_LE(worst, 1e-5) << b.name;
     ++joints;
   }
   EXPECT_EQ(joints, 31u);
 }
 
-TEST(FbxBlender, TheBallRestsThenRidesInTheHandThenRests) {
-  const Take& take = fbx_take();
+TEST_P(BlenderExport, TheBallRestsThenRidesInTheHandThenRests) {
+  const Take& take = this->take();
   const std::optional<std::size_t> ball = find_object(take, "Ball");
   const std::optional<std::size_t> hand = find_object(take, "rhand");
   ASSERT_TRUE(ball && hand);
