@@ -28,6 +28,19 @@ struct Channel {
   double ticks_per_second = 1.0;
 };
 
+// Whether every key of `keys` holds the value of the first.
+template <class Key>
+bool constant_keys(const Key* keys, unsigned n) {
+  return std::all_of(keys, keys + n, [&](const Key& k) { return k.mValue == keys[0].mValue; });
+}
+
+// Whether a channel's keys never change its node's transform.
+bool still_channel(const aiNodeAnim& a) {
+  return constant_keys(a.mPositionKeys, a.mNumPositionKeys) &&
+         constant_keys(a.mRotationKeys, a.mNumRotationKeys) &&
+         constant_keys(a.mScalingKeys, a.mNumScalingKeys);
+}
+
 double seconds(double ticks, double tps) {
   return ticks / tps;
 }
@@ -213,10 +226,14 @@ GltfTake read_gltf_assimp(const std::string& path) {
   // bones.
   std::set<std::string> animated;
   std::set<std::string> animated_in_parts;  // chains whose helpers carry keys
+  std::set<std::string> moving;             // chains with a key that changes their transform
   for (const auto& [name, channel] : channels) {
     animated.insert(fbx_chain_node(name));
     if (is_fbx_chain_helper(name)) {
       animated_in_parts.insert(fbx_chain_node(name));
+    }
+    if (!still_channel(*channel.anim)) {
+      moving.insert(fbx_chain_node(name));
     }
   }
   std::set<std::string> bones;
@@ -255,6 +272,23 @@ GltfTake read_gltf_assimp(const std::string& path) {
     folded[i] = is_fbx_chain_helper(name) && channels.count(base) != 0 &&
                 animated_in_parts.count(base) == 0;
   }
+  // A container is no object: a node keyed without ever moving, with no mesh, that is no skin
+  // bone and holds nodes that are (Blender's armature object in its FBX export, keyed
+  // constant on every frame; its glTF export does not key it).
+  const auto candidate = [&](std::size_t i) {
+    const std::string name = nodes[i]->mName.C_Str();
+    return !is_fbx_chain_helper(name) && (animated.count(name) != 0 || bones.count(name) != 0);
+  };
+  std::vector<char> candidate_below(nodes.size(), 0);
+  for (std::size_t i = nodes.size(); i-- > 1;) {  // children come after their parents
+    const auto p = static_cast<std::size_t>(node_parent[i]);
+    candidate_below[p] = candidate_below[p] || candidate_below[i] || candidate(i);
+  }
+  const auto container = [&](std::size_t i) {
+    const std::string name = nodes[i]->mName.C_Str();
+    return candidate_below[i] && moving.count(name) == 0 && bones.count(name) == 0 &&
+           nodes[i]->mNumMeshes == 0;
+  };
   std::vector<int> object_of(nodes.size(), -1);
   // The nearest object strictly above node i, -1 for none.
   const auto object_above = [&](std::size_t i) {
@@ -271,7 +305,7 @@ GltfTake read_gltf_assimp(const std::string& path) {
   const std::size_t max_poses = std::max<std::size_t>(64 * key_times.size(), std::size_t{1} << 21);
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const std::string name = nodes[i]->mName.C_Str();
-    if (is_fbx_chain_helper(name) || (animated.count(name) == 0 && bones.count(name) == 0)) {
+    if (!candidate(i) || container(i)) {
       continue;
     }
     if (out.objects.size() + 1 > max_poses / out.frames) {

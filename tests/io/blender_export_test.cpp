@@ -52,6 +52,10 @@ TEST_P(BlenderExport, ReadsFramesUnitAndTheBallAsTheOnlyProp) {
   for (const Object& o : take.objects) {
     EXPECT_EQ(o.prop, o.name == "Ball") << o.name;
   }
+  // The 31 joints and the ball; not the armature object, which the FBX keys without moving
+  // (a container of objects, no object itself).
+  EXPECT_EQ(take.objects.size(), 32u);
+  EXPECT_FALSE(find_object(take, "cmu_131_01_start_walk_stop"));
 }
 
 TEST_P(BlenderExport, JointsAreWhereTheBvhPutsThem) {
