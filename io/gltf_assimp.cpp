@@ -273,8 +273,9 @@ GltfTake read_gltf_assimp(const std::string& path) {
                 animated_in_parts.count(base) == 0;
   }
   // A container is no object: a node keyed without ever moving, with no mesh, that is no skin
-  // bone and holds nodes that are (Blender's armature object in its FBX export, keyed
-  // constant on every frame; its glTF export does not key it).
+  // bone, has no object above it and holds nodes that are objects (Blender's armature object
+  // in its FBX export, keyed constant on every frame; its glTF export does not key it). A
+  // joint inside a skeleton keyed constant (the CMU skeleton's LHipJoint) stays an object.
   const auto candidate = [&](std::size_t i) {
     const std::string name = nodes[i]->mName.C_Str();
     return !is_fbx_chain_helper(name) && (animated.count(name) != 0 || bones.count(name) != 0);
@@ -284,11 +285,6 @@ GltfTake read_gltf_assimp(const std::string& path) {
     const auto p = static_cast<std::size_t>(node_parent[i]);
     candidate_below[p] = candidate_below[p] || candidate_below[i] || candidate(i);
   }
-  const auto container = [&](std::size_t i) {
-    const std::string name = nodes[i]->mName.C_Str();
-    return candidate_below[i] && moving.count(name) == 0 && bones.count(name) == 0 &&
-           nodes[i]->mNumMeshes == 0;
-  };
   std::vector<int> object_of(nodes.size(), -1);
   // The nearest object strictly above node i, -1 for none.
   const auto object_above = [&](std::size_t i) {
@@ -298,6 +294,12 @@ GltfTake read_gltf_assimp(const std::string& path) {
       found = object_of[static_cast<std::size_t>(p)];
     }
     return found;
+  };
+  // Once the objects above node i are known.
+  const auto container = [&](std::size_t i) {
+    const std::string name = nodes[i]->mName.C_Str();
+    return candidate_below[i] && moving.count(name) == 0 && bones.count(name) == 0 &&
+           nodes[i]->mNumMeshes == 0 && object_above(i) < 0;
   };
   // Poses for every object on every frame of the grid: a small file can declare many bones
   // and keys far apart in time, so the poses are bounded by what its keys describe (64 poses

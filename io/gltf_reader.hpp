@@ -38,11 +38,11 @@ struct GltfTake {
 };
 
 // Objects are the nodes that are animated or are bones of a skin, but for containers (a node
-// keyed without ever moving, with no mesh, no bone, and objects below it: an armature node);
-// an object's parent is its nearest object ancestor. In a file with skins, every object with
-// no bone above or below it is a prop (prop_from_file); otherwise props are marked by
-// mark_props (kernel/take.hpp): a root object without child objects, or every part of a small
-// hierarchy beside a skeleton.
+// keyed without ever moving, with no mesh, no bone, no object above it and objects below it:
+// an armature node); an object's parent is its nearest object ancestor. In a file with skins,
+// every object with no bone above or below it is a prop (prop_from_file); otherwise props are
+// marked by mark_props (kernel/take.hpp): a root object without child objects, or every part
+// of a small hierarchy beside a skeleton.
 // An object's zone spans the bounding boxes of its meshes and of those on nodes below it
 // that are not animated (an animated empty carrying its mesh on a child node; skinned
 // meshes only on the object's own node). Throws InputError naming the file for anything

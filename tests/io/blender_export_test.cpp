@@ -1,9 +1,8 @@
 // Takes as Blender writes them (tests/data/blender/make_blender_exports.py): the bundled CMU
 // take's frames 0-239, imported into Blender in metres, with a ball that rests until frame 80,
 // is carried in the right hand ("rhand") to frame 180, and rests again; exported as binary FBX
-// (centimetres, Y up, every frame baked) and as GLB (metres; keys an interpolation restores
-// dropped). The skeleton must read back as the BVH does, and the ball's constraints must be
-// found where they were made.
+// (centimetres, Y up, every frame baked) and as GLB (metres, every frame sampled). The skeleton
+// must read back as the BVH does, and the ball's constraints must be found where they were made.
 
 #include <gtest/gtest.h>
 

@@ -252,6 +252,34 @@ TEST(FbxReader, UnitScaleFactorAndUpAxisDecide) {
   }
 }
 
+// A root keyed without ever moving, with no mesh, above the hand (an armature node) is a
+// container, not an object; the finger, keyed as still, stays one: it has the hand above it.
+TEST(FbxReader, AStillRootAboveTheObjectsIsAContainer) {
+  const Carry c = carry();
+  FbxNode rig{"Rig", -1, {0, 0, 0}, {}, {}, 0.0};
+  FbxNode hand = c.nodes[0];
+  FbxNode finger = c.nodes[1];
+  FbxNode nail{"Nail", 2, {0, 0, 2}, {}, {}, 0.0};
+  for (std::size_t f = 0; f < hand.translation.size(); ++f) {
+    rig.translation.push_back(rig.rest);
+    nail.translation.push_back({0.0, 0.0, 2.0 + 0.01 * static_cast<double>(f)});
+  }
+  hand.parent = 0;
+  finger.parent = 1;
+  const test::TempFile file(ascii_fbx({rig, hand, finger, nail, c.nodes[2]}, 30.0, 1.0, 1),
+                            "rig.fbx");
+  const Take take = load_take({file.path()});
+  EXPECT_FALSE(find_object(take, "Rig"));
+  const std::optional<std::size_t> h = find_object(take, "Hand");
+  const std::optional<std::size_t> f = find_object(take, "Finger");
+  const std::optional<std::size_t> n = find_object(take, "Nail");
+  ASSERT_TRUE(h && f && n);
+  EXPECT_FALSE(take.objects[*h].parent);
+  EXPECT_EQ(take.objects[*f].parent, h);
+  EXPECT_EQ(take.objects[*n].parent, f);
+  EXPECT_EQ(take.objects.size(), 4u);  // and the ball
+}
+
 TEST(FbxReader, TheCarriedBallIsStillAgainstTheHand) {
   const Carry c = carry();
   const test::TempFile file(ascii_fbx(c.nodes, 30.0, 1.0, 1), "carry.fbx");

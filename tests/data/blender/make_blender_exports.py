@@ -77,8 +77,8 @@ bpy.ops.export_scene.fbx(filepath=OUT, use_selection=False,
                          bake_anim_simplify_factor=0.0)
 print("wrote", OUT, os.path.getsize(OUT), "bytes")
 
-# The same scene as glTF binary, by Blender's glTF exporter with its defaults (keys sampled
-# on every frame, then those an interpolation restores dropped).
+# The same scene as glTF binary, by Blender's glTF exporter, keys sampled on every frame (a
+# scale that never changes is written as one key).
 GLB = os.path.join(HERE, "cmu_131_01_ball_blender.glb")
 bpy.ops.export_scene.gltf(filepath=GLB, export_format="GLB", export_animations=True,
                           export_frame_range=True, export_force_sampling=True)
