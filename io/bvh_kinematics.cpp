@@ -88,6 +88,7 @@ std::vector<Object> bvh_objects(const BvhFile& file, std::size_t file_index, std
       o.zone.push_back(e);
     }
     if (joint.parent) {
+      o.zone_point_in_parent = objects[*joint.parent].zone.size();
       objects[*joint.parent].zone.push_back(joint.offset);
     }
   }

@@ -387,6 +387,7 @@ GltfTake read_gltf_assimp(const std::string& path) {
   for (std::size_t k = 0; k < out.objects.size(); ++k) {
     if (out.objects[k].parent) {
       const std::size_t p = *out.objects[k].parent;
+      out.objects[k].zone_point_in_parent = out.objects[p].zone.size();
       out.objects[p].zone.push_back(
           out.objects[p].world[0].inverse().apply(out.objects[k].world[0].translation));
     }

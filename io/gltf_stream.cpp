@@ -8,8 +8,9 @@
 namespace stillpoint {
 namespace {
 
-constexpr std::string_view kMagic = "stillpoint-gltf/2\n";
+constexpr std::string_view kMagic = "stillpoint-gltf/3\n";
 constexpr std::uint64_t kNoParent = std::numeric_limits<std::uint64_t>::max();
+constexpr std::uint64_t kNoZonePoint = std::numeric_limits<std::uint64_t>::max();
 constexpr std::size_t kPoseBytes = 12 * sizeof(double);
 
 template <class T>
@@ -99,6 +100,7 @@ void write_gltf_stream(std::ostream& out, const GltfTake& take) {
     for (const Eigen::Vector3d& p : o.zone) {
       out.write(reinterpret_cast<const char*>(p.data()), 3 * sizeof(double));
     }
+    put<std::uint64_t>(out, o.zone_point_in_parent ? *o.zone_point_in_parent : kNoZonePoint);
     for (const RigidTransform& w : o.world) {
       out.write(reinterpret_cast<const char*>(w.rotation.data()), 9 * sizeof(double));
       out.write(reinterpret_cast<const char*>(w.translation.data()), 3 * sizeof(double));
@@ -140,8 +142,9 @@ GltfTake read_gltf_stream(std::string_view bytes, const std::string& path) {
     in.fail();
   }
   const std::size_t pose_bytes = take.frames * kPoseBytes;
-  // An object takes at least its name length, parent, prop, zone count and poses.
-  const std::size_t objects = in.count(8 + 8 + 1 + 8 + pose_bytes);
+  // An object takes at least its name length, parent, prop, zone count, zone point in its
+  // parent and poses.
+  const std::size_t objects = in.count(8 + 8 + 1 + 8 + 8 + pose_bytes);
   take.objects.resize(objects);
   for (std::size_t k = 0; k < objects; ++k) {
     Object& o = take.objects[k];
@@ -165,6 +168,14 @@ GltfTake read_gltf_stream(std::string_view bytes, const std::string& path) {
     }
     if (o.zone.empty()) {
       in.fail();
+    }
+    const auto zone_point = in.get<std::uint64_t>();
+    if (zone_point != kNoZonePoint) {
+      // A point its parent's zone has, after the parent's origin.
+      if (!o.parent || zone_point == 0 || zone_point >= take.objects[*o.parent].zone.size()) {
+        in.fail();
+      }
+      o.zone_point_in_parent = static_cast<std::size_t>(zone_point);
     }
     o.world.resize(take.frames);
     for (RigidTransform& w : o.world) {

@@ -3,13 +3,13 @@
 // (gltf_reader.hpp): a GltfTake, or the InputError that reading it raised.
 //
 // Layout (little-endian, as the machine writes it: both ends are the same build): the magic
-// "stillpoint-gltf/2\n", then a status byte. Status 0, a take: frames (u64), frame_time
+// "stillpoint-gltf/3\n", then a status byte. Status 0, a take: frames (u64), frame_time
 // (f64), metres_per_unit (f64), unit_reason (u64 length, bytes), up (3 f64), the object
-// count (u64), then per object its name (u64 length, bytes), parent (u64,
-// all ones for none), prop (u8: 1 prop, 2 prop_from_file), zone points (u64 count, 3 f64 each) and
-// one pose per frame (9 f64 of the rotation, column-major, then 3 f64 of the translation). Status
-// 1, an error: line (u64), message (u64 length, bytes). Doubles travel as their bytes: nothing is
-// rounded.
+// count (u64), then per object its name (u64 length, bytes), parent (u64, all ones for
+// none), prop (u8: 1 prop, 2 prop_from_file), zone points (u64 count, 3 f64 each), the
+// index of its point in its parent's zone (u64, all ones for none) and one pose per frame
+// (9 f64 of the rotation, column-major, then 3 f64 of the translation). Status 1, an error:
+// line (u64), message (u64 length, bytes). Doubles travel as their bytes: nothing is rounded.
 
 #include <cstddef>
 #include <ostream>

@@ -242,6 +242,7 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
   // nodes outside the skins) stay.
   mark_props(take.objects);
   mark_detached_props(take.objects);
+  drop_prop_zone_points(take.objects);
 
   if (options.unit) {
     take.unit = *options.unit;

@@ -117,6 +117,42 @@ void mark_detached_props(std::vector<Object>& objects) {
   }
 }
 
+void drop_prop_zone_points(std::vector<Object>& objects) {
+  std::vector<std::vector<char>> dropped(objects.size());  // per object, per zone point
+  for (const Object& o : objects) {
+    if (!o.prop || !o.parent || !o.zone_point_in_parent || objects[*o.parent].prop) {
+      continue;
+    }
+    std::vector<char>& d = dropped[*o.parent];
+    d.resize(objects[*o.parent].zone.size(), 0);
+    assert(*o.zone_point_in_parent > 0 && *o.zone_point_in_parent < d.size());
+    d[*o.zone_point_in_parent] = 1;
+  }
+  // New indices of the points kept, for the children whose points stay.
+  std::vector<std::vector<std::size_t>> kept(objects.size());
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    if (dropped[i].empty()) {
+      continue;
+    }
+    std::vector<Eigen::Vector3d> zone;
+    kept[i].resize(dropped[i].size());
+    for (std::size_t k = 0; k < dropped[i].size(); ++k) {
+      kept[i][k] = zone.size();
+      if (!dropped[i][k]) {
+        zone.push_back(objects[i].zone[k]);
+      }
+    }
+    objects[i].zone = std::move(zone);
+  }
+  for (Object& o : objects) {
+    if (o.parent && o.zone_point_in_parent && !kept[*o.parent].empty()) {
+      const std::size_t k = *o.zone_point_in_parent;
+      o.zone_point_in_parent =
+          dropped[*o.parent][k] ? std::nullopt : std::optional<std::size_t>(kept[*o.parent][k]);
+    }
+  }
+}
+
 std::optional<std::size_t> find_object(const Take& take, std::string_view name) {
   for (std::size_t i = 0; i < take.objects.size(); ++i) {
     if (take.objects[i].name == name) {

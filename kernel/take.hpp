@@ -41,6 +41,9 @@ struct Object {
   // joint to its children; detection inflates it by a radius. A single point when the
   // object has no children or its children sit on the joint.
   std::vector<Eigen::Vector3d> zone{Eigen::Vector3d::Zero()};
+  // The index in its parent's zone of the point it put there (its rest position), when it put
+  // one: a prop's point is taken out of its parent's zone again (drop_prop_zone_points).
+  std::optional<std::size_t> zone_point_in_parent;
   // Per frame, 1 where the pose was interpolated, not measured: a C3D marker not seen, a
   // cluster with fewer than three of its markers seen (io/c3d_objects.hpp). Empty when every
   // frame is measured (BVH, glTF).
@@ -124,6 +127,11 @@ constexpr double kDetachedFloor = 0.01;
 // with a larger subtree carries a skeleton (the hips under a ground-level root that stays put) and
 // is left alone. Objects with fixed_offset are not measured.
 void mark_detached_props(std::vector<Object>& objects);
+
+// Takes out of each object's zone the points that its prop children put there (a ball carried
+// in a skeleton's hierarchy is no part of the hand's zone), unless the object is a prop
+// itself (a box's lid stays part of the box). Call after the props are marked.
+void drop_prop_zone_points(std::vector<Object>& objects);
 
 // Index of the object called `name`, or nullopt.
 std::optional<std::size_t> find_object(const Take& take, std::string_view name);

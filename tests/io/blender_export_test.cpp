@@ -10,6 +10,8 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "io/take_loader.hpp"
 #include "merge/detect_constraints.hpp"
@@ -27,8 +29,7 @@ class BlenderExport : public ::testing::TestWithParam<const char*> {
   // The take of the file with extension GetParam(), read once per file.
   const Take& take() const {
     static std::map<std::string, Take> takes;
-    const std::string path =
-        std::string(STILLPOINT_TEST_DATA) + "/blender/cmu_131_01_ball_blender." + GetParam();
+    const std::string path = std::string(STILLPOINT_TEST_DATA) + "/blender/" + GetParam();
     auto it = takes.find(path);
     if (it == takes.end()) {
       it = takes.emplace(path, load_take({path})).first;
@@ -37,14 +38,21 @@ class BlenderExport : public ::testing::TestWithParam<const char*> {
   }
 };
 
-INSTANTIATE_TEST_SUITE_P(FbxAndGlb, BlenderExport, ::testing::Values("fbx", "glb"));
+bool is_fbx(const std::string& file) {
+  return file.substr(file.size() - 4) == ".fbx";
+}
+
+INSTANTIATE_TEST_SUITE_P(FbxAndGlb, BlenderExport,
+                         ::testing::Values("cmu_131_01_ball_blender.fbx",
+                                           "cmu_131_01_ball_blender.glb",
+                                           "cmu_131_01_ball_in_hand_blender.glb"));
 
 TEST_P(BlenderExport, ReadsFramesUnitAndTheBallAsTheOnlyProp) {
   // Blender's FBX export keys one bone 0.0098 frame before frame 192 as well: one grid still.
   const Take& take = this->take();
   EXPECT_EQ(take.frames, kFrames);
   EXPECT_DOUBLE_EQ(take.fps, 120.0);
-  EXPECT_EQ(take.unit, std::string(GetParam()) == "fbx" ? Unit::cm : Unit::m);
+  EXPECT_EQ(take.unit, is_fbx(GetParam()) ? Unit::cm : Unit::m);
   EXPECT_FALSE(take.unit_guessed);
   // The CMU skeleton's zero-length bones (lhand on LeftWrist, LThumb...), keyed by Blender
   // with float rounding, are bones, not props detached from their parents.
@@ -102,6 +110,39 @@ TEST_P(BlenderExport, TheBallRestsThenRidesInTheHandThenRests) {
       EXPECT_TRUE(c.end <= kGrab + 2 || c.start + 2 >= kRelease) << c.start << "-" << c.end;
     }
   }
+}
+
+// The ball parented to the hand bone (a child of rhand's node in the glTF) moves as the ball
+// beside the skeleton does; it is no part of rhand's zone, so the bones' constraints are the
+// same in both files.
+TEST(BlenderExportInHand, APropInTheHierarchyChangesNoBoneConstraint) {
+  const std::string dir = std::string(STILLPOINT_TEST_DATA) + "/blender/";
+  const Take beside = load_take({dir + "cmu_131_01_ball_blender.glb"});
+  const Take held = load_take({dir + "cmu_131_01_ball_in_hand_blender.glb"});
+  const std::optional<std::size_t> ball = find_object(held, "Ball");
+  const std::optional<std::size_t> hand = find_object(held, "rhand");
+  ASSERT_TRUE(ball && hand);
+  EXPECT_EQ(held.objects[*ball].parent, hand);
+  const std::optional<std::size_t> hand_beside = find_object(beside, "rhand");
+  ASSERT_TRUE(hand_beside);
+  EXPECT_EQ(held.objects[*hand].zone, beside.objects[*hand_beside].zone);
+  DetectionSettings settings;
+  settings.references = {"world"};
+  const Detection a = detect_constraints(beside, settings);
+  const Detection b = detect_constraints(held, settings);
+  // Bones only: the ball's own noise differs (1e-6 m, from its keys in the bone's frame).
+  const auto bones = [](const Take& take, const Detection& d) {
+    std::vector<std::tuple<std::string, ConstraintKind, std::size_t, std::size_t>> out;
+    for (const Constraint& c : d.constraints) {
+      if (take.objects[c.object].name != "Ball") {
+        out.emplace_back(take.objects[c.object].name, c.kind, c.start, c.end);
+      }
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  EXPECT_EQ(bones(beside, a), bones(held, b));
+  EXPECT_GT(bones(held, b).size(), 50u);
 }
 
 }  // namespace

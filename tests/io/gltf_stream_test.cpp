@@ -21,6 +21,7 @@ GltfTake sample() {
     o.name = k == 0 ? "Hips" : "mug";
     if (k == 1) {
       o.parent = 0;
+      o.zone_point_in_parent = 1;  // the Hips' second zone point
     }
     o.prop = k == 1;
     o.zone.push_back({0.1, -0.2, 1e-300});
@@ -55,6 +56,7 @@ TEST(GltfStream, RoundTripIsExact) {
     EXPECT_EQ(back.objects[k].parent, t.objects[k].parent);
     EXPECT_EQ(back.objects[k].prop, t.objects[k].prop);
     EXPECT_EQ(back.objects[k].zone, t.objects[k].zone);
+    EXPECT_EQ(back.objects[k].zone_point_in_parent, t.objects[k].zone_point_in_parent);
     for (std::size_t f = 0; f < 3; ++f) {
       EXPECT_EQ(back.objects[k].world[f].rotation, t.objects[k].world[f].rotation);
       EXPECT_EQ(back.objects[k].world[f].translation, t.objects[k].world[f].translation);

@@ -166,6 +166,25 @@ TEST(Take, AZeroLengthBoneWithRoundingIsNoProp) {
   }
 }
 
+TEST(Take, APropChildsPointLeavesItsParentsZone) {
+  // A hand (0) whose zone holds its origin, a ball's rest position (child 1, a prop) and a
+  // finger's (child 2); a box (3, a prop) with a lid (4, a prop).
+  std::vector<Object> objects = hierarchy({-1, 0, 0, -1, 3});
+  objects[0].zone = {{0, 0, 0}, {0, -8, 0}, {0, 3, 9}};
+  objects[1].zone_point_in_parent = 1;
+  objects[2].zone_point_in_parent = 2;
+  objects[1].prop = true;
+  objects[3].zone = {{0, 0, 0}, {0, 5, 0}};
+  objects[4].zone_point_in_parent = 1;
+  objects[3].prop = objects[4].prop = true;
+  drop_prop_zone_points(objects);
+  EXPECT_EQ(objects[0].zone, (std::vector<Eigen::Vector3d>{{0, 0, 0}, {0, 3, 9}}));
+  EXPECT_FALSE(objects[1].zone_point_in_parent);
+  EXPECT_EQ(objects[2].zone_point_in_parent, 1u);  // where the finger's point now is
+  EXPECT_EQ(objects[3].zone.size(), 2u);           // the lid stays part of the box
+  EXPECT_EQ(objects[4].zone_point_in_parent, 1u);
+}
+
 TEST(Take, ForcePlateLoadedFrames) {
   ForcePlate plate;
   plate.load = {0, 25, 30, 5, 21, 20, 40};

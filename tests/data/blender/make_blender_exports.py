@@ -1,6 +1,7 @@
 """Makes tests/data/blender/cmu_131_01_ball_blender.fbx and .glb: a binary FBX and a GLB, as
 Blender writes them, of the bundled CMU take's first 240 frames with a ball (a prop) that
-rests, is carried in the right hand, then rests again. The known constraints they hold are in
+rests, is carried in the right hand, then rests again; and cmu_131_01_ball_in_hand_blender.glb,
+the same with the ball parented to the hand bone. The known constraints they hold are in
 tests/io/blender_export_test.cpp.
 
 Not run by the tests (Blender is not a dependency); run once, by hand, to remake the files:
@@ -83,3 +84,19 @@ GLB = os.path.join(HERE, "cmu_131_01_ball_blender.glb")
 bpy.ops.export_scene.gltf(filepath=GLB, export_format="GLB", export_animations=True,
                           export_frame_range=True, export_force_sampling=True)
 print("wrote", GLB, os.path.getsize(GLB), "bytes")
+
+# The same ball parented to the hand bone, keyed in the bone's frame so that its world motion
+# stays the same: in the glTF, the ball's node is a child of rhand's.
+HELD = os.path.join(HERE, "cmu_131_01_ball_in_hand_blender.glb")
+ball.animation_data_clear()
+ball.parent = armature
+ball.parent_type = "BONE"
+ball.parent_bone = "rhand"
+for f in range(FRAMES):
+    scene.frame_set(f + 1)
+    ball.matrix_world = carried[min(max(f, GRAB), RELEASE)]
+    ball.keyframe_insert("location", frame=f + 1)
+    ball.keyframe_insert("rotation_euler", frame=f + 1)
+bpy.ops.export_scene.gltf(filepath=HELD, export_format="GLB", export_animations=True,
+                          export_frame_range=True, export_force_sampling=True)
+print("wrote", HELD, os.path.getsize(HELD), "bytes")
