@@ -33,6 +33,9 @@ struct FbxNode {
   std::vector<double> z_rotation;
   double box = 0.0;
   double z_pre_rotation = 0.0;  // FBX PreRotation about Z, degrees: world = pre * local
+  // FBX RotationPivot and ScalingPivot, file units: the node rotates about this point of its
+  // parent's frame offset by its translation (local = T * Rp * R * Rp^-1).
+  Eigen::Vector3d rotation_pivot = Eigen::Vector3d::Zero();
 };
 
 std::string joined(const std::vector<std::string>& v) {
@@ -67,6 +70,13 @@ std::string ascii_fbx(const std::vector<FbxNode>& nodes, double fps, double unit
             << "\t\tVersion: 232\n\t\tProperties70:  {\n"
             << "\t\t\tP: \"Lcl Translation\", \"Lcl Translation\", \"\", \"A\","
             << number(n.rest.x()) << "," << number(n.rest.y()) << "," << number(n.rest.z()) << "\n";
+    if (!n.rotation_pivot.isZero()) {
+      for (const char* pivot : {"RotationPivot", "ScalingPivot"}) {
+        objects << "\t\t\tP: \"" << pivot << "\", \"Vector3D\", \"Vector\", \"\","
+                << number(n.rotation_pivot.x()) << "," << number(n.rotation_pivot.y()) << ","
+                << number(n.rotation_pivot.z()) << "\n";
+      }
+    }
     if (n.z_pre_rotation != 0.0) {
       objects << "\t\t\tP: \"RotationActive\", \"bool\", \"\", \"\",1\n"
               << "\t\t\tP: \"PreRotation\", \"Vector3D\", \"Vector\", \"\",0,0,"
@@ -228,6 +238,32 @@ TEST(FbxReader, PreRotationsAreBakedIntoTheNodes) {
   EXPECT_LE((take.objects[*hand].world[30].rotation - expected).norm(), 1e-6);
   EXPECT_EQ(take.objects.size(), 3u);  // Assimp's helper nodes for the chain are no objects
   EXPECT_EQ(take.objects[*hand].name, "Hand");
+}
+
+// A rotation pivot (3ds Max and Maya write them): the hand turns about a point 10 units above
+// its origin, so its origin swings. Assimp splits the node into a chain of helper nodes and
+// puts the keys on two of them (Hand_$AssimpFbx$_Translation and _Rotation), none on Hand.
+// The world pose is FBX's T * Rp * Rpre * R * Rp^-1, on every frame.
+TEST(FbxReader, RotationPivotsMoveTheNodeAsFbxDefinesThem) {
+  for (const bool pre : {false, true}) {
+    Carry c = carry();
+    c.nodes[0].rotation_pivot = {0.0, 10.0, 0.0};
+    c.nodes[0].z_pre_rotation = pre ? 90.0 : 0.0;
+    const test::TempFile file(ascii_fbx(c.nodes, 30.0, 1.0, 1), "pivot.fbx");
+    const Take take = load_take({file.path()});
+    const std::optional<std::size_t> hand = find_object(take, "Hand");
+    ASSERT_TRUE(hand);
+    EXPECT_EQ(take.objects.size(), 3u) << pre;  // the helper nodes are no objects
+    const Eigen::Vector3d pivot(0.0, 10.0, 0.0);
+    for (std::size_t f = 0; f < take.frames; f += 10) {
+      const double turn = c.nodes[0].z_rotation[f] + (pre ? 90.0 : 0.0);
+      const Eigen::Matrix3d r =
+          Eigen::AngleAxisd(turn * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      const Eigen::Vector3d origin = c.nodes[0].translation[f] + pivot - r * pivot;
+      EXPECT_LE((take.objects[*hand].world[f].translation - origin).norm(), 1e-4) << pre << f;
+      EXPECT_LE((take.objects[*hand].world[f].rotation - r).norm(), 1e-6) << pre << f;
+    }
+  }
 }
 
 TEST(FbxReader, UnitScaleFactorAndUpAxisDecide) {
