@@ -76,6 +76,13 @@ add_test(NAME cli.html_report_renders_in_chromium
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:stillpoint> -DTAKE=${take}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/html -P ${CMAKE_CURRENT_SOURCE_DIR}/html_report_check.cmake)
 set_tests_properties(cli.html_report_renders_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+# The same for a take with a prop, read through the glTF helper (Blender's FBX).
+add_test(NAME cli.html_report_of_a_prop_take_renders_in_chromium
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:stillpoint>
+                 -DTAKE=${PROJECT_SOURCE_DIR}/tests/data/blender/cmu_131_01_ball_blender.fbx
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/html_prop -P ${CMAKE_CURRENT_SOURCE_DIR}/html_report_check.cmake)
+set_tests_properties(cli.html_report_of_a_prop_take_renders_in_chromium PROPERTIES SKIP_RETURN_CODE 77
+                     TIMEOUT 180)
 
 cli_test(compare_help 0 ARGS compare --help OUT "Examples")
 cli_test(batch_help 0 ARGS batch --help OUT "Examples")
