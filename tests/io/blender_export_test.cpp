@@ -113,9 +113,9 @@ TEST_P(BlenderExport, TheBallRestsThenRidesInTheHandThenRests) {
 }
 
 // The ball parented to the hand bone (a child of rhand's node in the glTF) moves as the ball
-// beside the skeleton does; it is no part of rhand's zone, so the bones' constraints are the
-// same in both files.
-TEST(BlenderExportInHand, APropInTheHierarchyChangesNoBoneConstraint) {
+// beside the skeleton does; it is no part of rhand's zone, so the constraints are the same in
+// both files.
+TEST(BlenderExportInHand, APropInTheHierarchyChangesNoConstraint) {
   const std::string dir = std::string(STILLPOINT_TEST_DATA) + "/blender/";
   const Take beside = load_take({dir + "cmu_131_01_ball_blender.glb"});
   const Take held = load_take({dir + "cmu_131_01_ball_in_hand_blender.glb"});
@@ -126,23 +126,22 @@ TEST(BlenderExportInHand, APropInTheHierarchyChangesNoBoneConstraint) {
   const std::optional<std::size_t> hand_beside = find_object(beside, "rhand");
   ASSERT_TRUE(hand_beside);
   EXPECT_EQ(held.objects[*hand].zone, beside.objects[*hand_beside].zone);
-  DetectionSettings settings;
-  settings.references = {"world"};
-  const Detection a = detect_constraints(beside, settings);
-  const Detection b = detect_constraints(held, settings);
-  // Bones only: the ball's own noise differs (1e-6 m, from its keys in the bone's frame).
-  const auto bones = [](const Take& take, const Detection& d) {
-    std::vector<std::tuple<std::string, ConstraintKind, std::size_t, std::size_t>> out;
+  const Detection a = detect_constraints(beside, DetectionSettings{});
+  const Detection b = detect_constraints(held, DetectionSettings{});
+  // Every pair's, the ball's too (its own noise, 1e-6 m from its keys in the bone's frame,
+  // changes none).
+  const auto listed = [](const Take& take, const Detection& d) {
+    std::vector<std::tuple<std::string, std::string, ConstraintKind, std::size_t, std::size_t>> out;
     for (const Constraint& c : d.constraints) {
-      if (take.objects[c.object].name != "Ball") {
-        out.emplace_back(take.objects[c.object].name, c.kind, c.start, c.end);
-      }
+      out.emplace_back(take.objects[c.object].name,
+                       c.reference ? take.objects[*c.reference].name : "world", c.kind, c.start,
+                       c.end);
     }
     std::sort(out.begin(), out.end());
     return out;
   };
-  EXPECT_EQ(bones(beside, a), bones(held, b));
-  EXPECT_GT(bones(held, b).size(), 50u);
+  EXPECT_EQ(listed(beside, a), listed(held, b));
+  EXPECT_GT(listed(held, b).size(), 100u);
 }
 
 }  // namespace
