@@ -100,23 +100,21 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
   }
   std::vector<std::vector<Object>> per_file;
   Take take;
-  // The unit the files declare (C3D POINT:UNITS, glTF metres, FBX UnitScaleFactor), and the
-  // first file that declared it; BVH files declare none. --unit overrides them all.
+  // The unit each file declares (C3D POINT:UNITS, glTF metres, FBX UnitScaleFactor); BVH
+  // files declare none. The first file's that declares one is the take's, and the others are
+  // converted to it. --unit overrides them all.
   struct DeclaredUnit {
     Unit unit;
     std::string reason;
     std::string path;
   };
   std::optional<DeclaredUnit> declared;
-  const auto declare = [&](const std::string& path, Unit unit, std::string reason) {
-    if (declared && declared->unit != unit) {
-      throw InputError(path, 0,
-                       "is in " + std::string(unit_name(unit)) + ", expected " +
-                           std::string(unit_name(declared->unit)) + " like " + declared->path +
-                           ": the files of one take share one unit (or give --unit)");
-    }
+  std::vector<std::optional<Unit>> file_unit(paths.size());
+  std::vector<std::size_t> bvh_files;
+  const auto declare = [&](std::size_t f, Unit unit, std::string reason) {
+    file_unit[f] = unit;
     if (!declared) {
-      declared = DeclaredUnit{unit, std::move(reason), path};
+      declared = DeclaredUnit{unit, std::move(reason), paths[f]};
     }
   };
   for (std::size_t f = 0; f < paths.size(); ++f) {
@@ -129,6 +127,7 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
     try {
       if (ext == ".bvh") {
         const BvhFile bvh = read_bvh(path, options.threads);
+        bvh_files.push_back(f);
         frames = bvh.frames;
         frame_time = bvh.frame_time;
         per_file.push_back(bvh_objects(bvh, f, options.threads));
@@ -144,7 +143,7 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
                              "its unit (" + gltf.unit_reason + ") is none of " + unit_choices() +
                                  ", expected one of them (or give --unit)");
           }
-          declare(path, *unit, gltf.unit_reason);
+          declare(f, *unit, gltf.unit_reason);
         }
         if (take.up.isZero()) {
           take.up = gltf.up;
@@ -158,7 +157,7 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
                                " (or give --unit)");
         }
         if (!options.unit) {
-          declare(path, *unit, "POINT:UNITS of the C3D file");
+          declare(f, *unit, "POINT:UNITS of the C3D file");
         }
         frames = c3d.frames;
         frame_time = 1.0 / c3d.rate;
@@ -252,6 +251,46 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
     take.unit = declared->unit;
     take.unit_guessed = false;
     take.unit_reason = declared->reason;
+    // Positions of file f from `unit` to the take's unit.
+    const auto convert = [&](std::size_t f, Unit unit) {
+      const double k = metres_per_unit(unit) / metres_per_unit(take.unit);
+      for (Object& o : take.objects) {
+        if (o.file == f) {
+          for (RigidTransform& w : o.world) {
+            w.translation *= k;
+          }
+          for (Eigen::Vector3d& p : o.zone) {
+            p *= k;
+          }
+        }
+      }
+    };
+    for (std::size_t f = 0; f < paths.size(); ++f) {
+      if (file_unit[f] && *file_unit[f] != take.unit) {
+        convert(f, *file_unit[f]);
+        take.unit_reason += "; " + paths[f] + " declares " + std::string(unit_name(*file_unit[f])) +
+                            ", converted to " + std::string(unit_name(take.unit));
+      }
+    }
+    // BVH files declare no unit: their own skeleton decides, when they have one (a body in
+    // centimetres beside a glTF prop in metres); otherwise they are taken to be in the
+    // declared unit (a prop alone in its BVH file).
+    if (!bvh_files.empty()) {
+      const UnitGuess guess = guess_unit(take, bvh_files);
+      if (guess.measured && guess.unit != take.unit) {
+        for (const std::size_t f : bvh_files) {
+          convert(f, guess.unit);
+        }
+        take.unit_guessed = true;
+        take.unit_reason += "; the BVH files, which declare no unit, guessed: " + guess.reason +
+                            "; converted to " + std::string(unit_name(take.unit));
+      } else if (!guess.measured) {
+        take.unit_reason +=
+            "; the BVH files declare no unit and hold no skeleton to measure: "
+            "taken to be in " +
+            std::string(unit_name(take.unit));
+      }
+    }
   } else {
     const UnitGuess guess = guess_unit(take);
     take.unit = guess.unit;

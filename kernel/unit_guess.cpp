@@ -28,11 +28,17 @@ std::size_t root_of(const Take& take, std::size_t i) {
 
 }  // namespace
 
-UnitGuess guess_unit(const Take& take) {
+UnitGuess guess_unit(const Take& take, const std::vector<std::size_t>& files) {
+  const auto counted = [&](std::size_t i) {
+    return files.empty() ||
+           std::find(files.begin(), files.end(), take.objects[i].file) != files.end();
+  };
   // Pick the root hierarchy with the most joints.
   std::vector<std::size_t> count(take.objects.size(), 0);
   for (std::size_t i = 0; i < take.objects.size(); ++i) {
-    ++count[root_of(take, i)];
+    if (counted(i)) {
+      ++count[root_of(take, i)];
+    }
   }
   std::size_t best = take.objects.size();
   for (std::size_t i = 0; i < take.objects.size(); ++i) {
@@ -47,7 +53,7 @@ UnitGuess guess_unit(const Take& take) {
   bool body = false;
   bool hand = false;
   for (std::size_t i = 0; i < take.objects.size(); ++i) {
-    if (root_of(take, i) != best || take.objects[i].prop) {
+    if (!counted(i) || root_of(take, i) != best || take.objects[i].prop) {
       continue;  // a prop inside the hierarchy (mark_detached_props) is not the body
     }
     members.push_back(i);
@@ -95,7 +101,7 @@ UnitGuess guess_unit(const Take& take) {
       << " file units (median largest side of its joint bounding box); as "
       << (hand_only ? "a hand" : "a body") << " of about " << expected << " m that is "
       << unit_name(unit) << " (" << size * metres_per_unit(unit) << " m); set --unit to override";
-  return {unit, why.str()};
+  return {unit, why.str(), true};
 }
 
 }  // namespace stillpoint

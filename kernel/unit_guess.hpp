@@ -1,7 +1,9 @@
 #pragma once
 // Guessing a take's length unit from the size of its skeletons.
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include "kernel/take.hpp"
 #include "kernel/unit.hpp"
@@ -10,7 +12,8 @@ namespace stillpoint {
 
 struct UnitGuess {
   Unit unit = Unit::m;
-  std::string reason;  // one sentence: what was measured and what it was compared with
+  std::string reason;     // one sentence: what was measured and what it was compared with
+  bool measured = false;  // false: no skeleton or no extent to measure, metres assumed
 };
 
 // Measures the largest skeleton of the take (the root hierarchy with the most joints): the
@@ -20,6 +23,7 @@ struct UnitGuess {
 // recognisable names) is expected to measure about 1.45 m; a hand alone (wrist, finger,
 // thumb...) about 0.18 m. The unit whose metres-per-unit brings the measure closest to that
 // size, on a log scale, wins. A take with only props, or with no extent, guesses metres.
-UnitGuess guess_unit(const Take& take);
+// With `files` not empty, only the objects of those files (Object::file) count.
+UnitGuess guess_unit(const Take& take, const std::vector<std::size_t>& files = {});
 
 }  // namespace stillpoint

@@ -1,5 +1,6 @@
 #include "io/take_loader.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -144,6 +145,119 @@ TEST(TakeLoader, C3dTakesAreInTheirPointUnits) {
   } catch (const InputError& e) {
     EXPECT_NE(e.message().find("no markers"), std::string::npos) << e.what();
   }
+}
+
+// The bundled CMU take's first `frames` frames, as BVH text (CMU units).
+std::string bundled_start(std::size_t frames) {
+  std::ifstream in(test::bundled_take(), std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.erase(std::remove(text.begin(), text.end(), '\r'), text.end());
+  const std::size_t motion = text.find("MOTION\n");
+  std::size_t begin = text.find('\n', text.find("Frame Time:", motion)) + 1;  // frame 0
+  std::size_t end = begin;
+  for (std::size_t k = 0; k < frames; ++k) {
+    end = text.find('\n', end) + 1;
+  }
+  return text.substr(0, motion) + "MOTION\nFrames: " + std::to_string(frames) +
+         "\nFrame Time: 0.0083333\n" + text.substr(begin, end - begin);
+}
+
+std::string blender_file(const std::string& name) {
+  return std::string(STILLPOINT_TEST_DATA) + "/blender/" + name;
+}
+
+// The largest distance (metres) over the frames between object `a + name` and `b + name`
+// of `take`, for every name that both have; their count in *joints.
+double worst_joint_distance(const Take& take, const std::string& a, const std::string& b,
+                            std::size_t* joints) {
+  double worst = 0.0;
+  *joints = 0;
+  for (const Object& o : take.objects) {
+    if (o.name.rfind(a, 0) != 0) {
+      continue;
+    }
+    const std::optional<std::size_t> k = find_object(take, b + o.name.substr(a.size()));
+    if (!k) {
+      continue;
+    }
+    ++*joints;
+    for (std::size_t f = 0; f < take.frames; ++f) {
+      worst =
+          std::max(worst, (take.objects[*k].world[f].translation - o.world[f].translation).norm() *
+                              take.metres_per_unit);
+    }
+  }
+  return worst;
+}
+
+// A BVH body in CMU units beside a glTF ball in metres: the BVH's own skeleton decides its
+// unit, and it is converted to the glTF's (before, it was taken to be in metres: a body 23 m
+// tall).
+TEST(TakeLoader, ABvhBesideADeclaredUnitIsMeasuredAndConverted) {
+  const TempFile body(bundled_start(240), "body.bvh");
+  const std::string glb = blender_file("cmu_131_01_ball_blender.glb");
+  const Take take = load_take({body.path(), glb});
+  EXPECT_EQ(take.unit, Unit::m);
+  EXPECT_TRUE(take.unit_guessed);
+  EXPECT_NE(take.unit_reason.find("that is cmu"), std::string::npos) << take.unit_reason;
+  EXPECT_NE(take.unit_reason.find("converted to m"), std::string::npos) << take.unit_reason;
+  std::size_t joints = 0;
+  EXPECT_LE(worst_joint_distance(take, "body:", "cmu_131_01_ball_blender:", &joints), 1e-5);
+  EXPECT_EQ(joints, 31u);
+  // A zone is converted with its poses: the hand's reaches its child joints in metres.
+  const std::optional<std::size_t> hand = find_object(take, "body:RightWrist");
+  ASSERT_TRUE(hand);
+  for (const Eigen::Vector3d& p : take.objects[*hand].zone) {
+    EXPECT_LE(p.norm(), 0.3);
+  }
+}
+
+// A BVH file with a prop alone has no skeleton to measure: it is taken to be in the unit the
+// other files declare.
+TEST(TakeLoader, ABvhPropBesideADeclaredUnitIsInThatUnit) {
+  std::string mug =
+      "HIERARCHY\nROOT Mug\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition "
+      "Zrotation Xrotation Yrotation\n End Site\n {\n  OFFSET 0 0.1 0\n }\n}\nMOTION\n"
+      "Frames: 240\nFrame Time: 0.0083333\n";
+  for (int f = 0; f < 240; ++f) {
+    mug += "0.5 0.75 -1.5 0 0 0\n";
+  }
+  const TempFile file(mug, "mug.bvh");
+  const Take take = load_take({file.path(), blender_file("cmu_131_01_ball_blender.glb")});
+  EXPECT_EQ(take.unit, Unit::m);
+  EXPECT_FALSE(take.unit_guessed);
+  EXPECT_NE(take.unit_reason.find("hold no skeleton to measure"), std::string::npos)
+      << take.unit_reason;
+  const std::optional<std::size_t> k = find_object(take, "Mug");
+  ASSERT_TRUE(k);
+  EXPECT_EQ(take.objects[*k].world[100].translation, Eigen::Vector3d(0.5, 0.75, -1.5));
+}
+
+// Files that declare different units (Blender's FBX in centimetres, its glTF in metres) are
+// one take in the first one's unit, the others converted.
+TEST(TakeLoader, FilesDeclaringOtherUnitsAreConverted) {
+  const std::string fbx = blender_file("cmu_131_01_ball_blender.fbx");
+  const std::string glb = blender_file("cmu_131_01_ball_blender.glb");
+  const Take take = load_take({fbx, glb});
+  EXPECT_EQ(take.unit, Unit::cm);
+  EXPECT_FALSE(take.unit_guessed);
+  EXPECT_NE(take.unit_reason.find("declares m, converted to cm"), std::string::npos)
+      << take.unit_reason;
+  // Both files have the same stem: the second's names end in "#2".
+  double worst = 0.0;
+  std::size_t joints = 0;
+  for (const Object& o : take.objects) {
+    const std::optional<std::size_t> k = find_object(take, o.name + "#2");
+    if (k) {
+      ++joints;
+      for (std::size_t f = 0; f < take.frames; ++f) {
+        worst = std::max(worst,
+                         (take.objects[*k].world[f].translation - o.world[f].translation).norm());
+      }
+    }
+  }
+  EXPECT_EQ(joints, 32u);  // and the ball
+  EXPECT_LE(worst * take.metres_per_unit, 1e-5);
 }
 
 TEST(TakeLoader, FilesThatDoNotShareAClockAreRejected) {
