@@ -272,12 +272,14 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
                             ", converted to " + std::string(unit_name(take.unit));
       }
     }
-    // BVH files declare no unit: their own skeleton decides, when they have one (a body in
-    // centimetres beside a glTF prop in metres); otherwise they are taken to be in the
-    // declared unit (a prop alone in its BVH file).
+    // BVH files declare no unit: taken to be in the declared one, unless their own skeleton
+    // would then be more than kImplausible times too large or too small (a body in
+    // centimetres beside a glTF prop in metres): then in the unit it measures in. A prop alone
+    // in its BVH file has no skeleton to measure.
+    constexpr double kImplausible = 3.0;
     if (!bvh_files.empty()) {
       const UnitGuess guess = guess_unit(take, bvh_files);
-      if (guess.measured && guess.unit != take.unit) {
+      if (guess.measured && guess.unit != take.unit && guess.misfit(take.unit) > kImplausible) {
         for (const std::size_t f : bvh_files) {
           convert(f, guess.unit);
         }

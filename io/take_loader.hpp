@@ -31,8 +31,9 @@ bool same_frame_rate(double a, double b);
 // into one take. Its unit: options.unit when given (for every file); else the first that its
 // C3D, glTF (metres) and FBX (UnitScaleFactor) files declare, the positions and zones of the
 // files declaring another converted to it, and those of BVH files too when their own
-// skeletons (guess_unit over the BVH files alone) measure in another unit (a BVH file with
-// only props is taken to be in it); else guessed from the skeleton (BVH).
+// skeletons (guess_unit over the BVH files alone) would be over 3 times too large or too
+// small in it (then they are in the unit guess_unit finds; a BVH file with only props is
+// taken to be in the declared unit); else guessed from the skeleton (BVH).
 // Its up axis: the first that a C3D or FBX file declares. All files must have the same
 // frame count and frame rate (frame times that snap to the same whole rate, or differ by at
 // most a relative 1e-6); otherwise InputError names the file that differs. Objects keep file

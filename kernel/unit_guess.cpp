@@ -28,6 +28,11 @@ std::size_t root_of(const Take& take, std::size_t i) {
 
 }  // namespace
 
+double UnitGuess::misfit(Unit u) const {
+  const double ratio = size * metres_per_unit(u) / expected;
+  return std::max(ratio, 1.0 / ratio);
+}
+
 UnitGuess guess_unit(const Take& take, const std::vector<std::size_t>& files) {
   const auto counted = [&](std::size_t i) {
     return files.empty() ||
@@ -82,26 +87,30 @@ UnitGuess guess_unit(const Take& take, const std::vector<std::size_t>& files) {
   if (!(size > 0.0) || !std::isfinite(size)) {
     return {Unit::m, "the skeleton has no extent; assuming metres"};
   }
-  const double expected = hand_only ? kHandSize : kBodySize;
+  UnitGuess out;
+  out.measured = true;
+  out.size = size;
+  out.expected = hand_only ? kHandSize : kBodySize;
   constexpr std::array<Unit, 6> kUnits{Unit::m, Unit::dm, Unit::cm, Unit::mm, Unit::in, Unit::cmu};
-  Unit unit = Unit::m;
   double best_err = INFINITY;
   for (Unit u : kUnits) {
-    // How many times too large or too small: |log| of the ratio, ranked without the log.
-    const double ratio = size * metres_per_unit(u) / expected;
-    const double err = std::max(ratio, 1.0 / ratio);
+    // |log| of the ratio, ranked without the log.
+    const double err = out.misfit(u);
     if (err < best_err) {
       best_err = err;
-      unit = u;
+      out.unit = u;
     }
   }
+  const Unit unit = out.unit;
+  const double expected = out.expected;
   std::ostringstream why;
   why.precision(4);
   why << "skeleton '" << take.objects[best].name << "' measures " << size
       << " file units (median largest side of its joint bounding box); as "
       << (hand_only ? "a hand" : "a body") << " of about " << expected << " m that is "
       << unit_name(unit) << " (" << size * metres_per_unit(unit) << " m); set --unit to override";
-  return {unit, why.str(), true};
+  out.reason = why.str();
+  return out;
 }
 
 }  // namespace stillpoint

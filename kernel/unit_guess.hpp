@@ -14,6 +14,11 @@ struct UnitGuess {
   Unit unit = Unit::m;
   std::string reason;     // one sentence: what was measured and what it was compared with
   bool measured = false;  // false: no skeleton or no extent to measure, metres assumed
+  double size = 0.0;      // when measured: the skeleton's measure, file units
+  double expected = 0.0;  // when measured: what it is expected to measure, metres
+  // When measured: how many times too large or too small the skeleton is in `u` (1: exactly
+  // the expected size).
+  double misfit(Unit u) const;
 };
 
 // Measures the largest skeleton of the take (the root hierarchy with the most joints): the

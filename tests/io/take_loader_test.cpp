@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -210,6 +211,52 @@ TEST(TakeLoader, ABvhBesideADeclaredUnitIsMeasuredAndConverted) {
   for (const Eigen::Vector3d& p : take.objects[*hand].zone) {
     EXPECT_LE(p.norm(), 0.3);
   }
+}
+
+// bundled_start(frames) with every length times `k`: the OFFSETs and the root's positions
+// (the first three values of a frame; its other joints have rotations only).
+std::string scaled(const std::string& bvh, double k) {
+  std::istringstream in(bvh);
+  std::ostringstream out;
+  out.precision(17);
+  bool motion = false;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string first;
+    words >> first;
+    if (first == "OFFSET") {
+      double x = 0, y = 0, z = 0;
+      words >> x >> y >> z;
+      out << "OFFSET " << k * x << " " << k * y << " " << k * z << "\n";
+    } else if (motion && !first.empty() && first != "Frames:" && first != "Frame") {
+      std::istringstream values(line);
+      double v = 0;
+      for (int i = 0; values >> v; ++i) {
+        out << (i ? " " : "") << (i < 3 ? k * v : v);
+      }
+      out << "\n";
+    } else {
+      motion = motion || first == "MOTION";
+      out << line << "\n";
+    }
+  }
+  return out.str();
+}
+
+// A BVH body that is plausible in the declared unit keeps it, although the guess alone
+// prefers another: a child's 0.9 m in centimetres beside Blender's FBX (centimetres) would
+// be 2.3 m in inches, the guess's nearer fit to an adult.
+TEST(TakeLoader, ABvhBodyPlausibleInTheDeclaredUnitKeepsIt) {
+  const std::string child = scaled(bundled_start(240), 90.0 / 22.96);
+  const TempFile body(child, "child.bvh");
+  EXPECT_EQ(load_take({body.path()}).unit, Unit::in);  // alone: the guess
+  const Take take = load_take({body.path(), blender_file("cmu_131_01_ball_blender.fbx")});
+  EXPECT_EQ(take.unit, Unit::cm);
+  EXPECT_FALSE(take.unit_guessed);
+  const std::optional<std::size_t> hips = find_object(take, "child:Hips");
+  ASSERT_TRUE(hips);
+  const Take alone = load_take({body.path()}, {Unit::cm});
+  EXPECT_EQ(take.objects[*hips].world[100].translation, alone.objects[0].world[100].translation);
 }
 
 // A BVH file with a prop alone has no skeleton to measure: it is taken to be in the unit the
