@@ -101,12 +101,11 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
   std::vector<std::vector<Object>> per_file;
   Take take;
   // The unit each file declares (C3D POINT:UNITS, glTF metres, FBX UnitScaleFactor); BVH
-  // files declare none. The first file's that declares one is the take's, and the others are
-  // converted to it. --unit overrides them all.
+  // files declare none. The unit of the first file that declares one is the take's, and the
+  // other files are converted to it. --unit overrides them all.
   struct DeclaredUnit {
     Unit unit;
     std::string reason;
-    std::string path;
   };
   std::optional<DeclaredUnit> declared;
   std::vector<std::optional<Unit>> file_unit(paths.size());
@@ -114,7 +113,7 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
   const auto declare = [&](std::size_t f, Unit unit, std::string reason) {
     file_unit[f] = unit;
     if (!declared) {
-      declared = DeclaredUnit{unit, std::move(reason), paths[f]};
+      declared = DeclaredUnit{unit, std::move(reason)};
     }
   };
   for (std::size_t f = 0; f < paths.size(); ++f) {
