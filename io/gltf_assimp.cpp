@@ -272,8 +272,9 @@ GltfTake read_gltf_assimp(const std::string& path) {
     folded[i] = is_fbx_chain_helper(name) && channels.count(base) != 0 &&
                 animated_in_parts.count(base) == 0;
   }
-  // A container is no object: a node keyed without ever moving, with no mesh, that is no skin
-  // bone, has no object above it and holds nodes that are objects (Blender's armature object
+  // A container is no object: a node keyed without ever moving, with no mesh of its own or
+  // below it that would count for it (unskinned, on nodes that are no objects), that is no
+  // skin bone, has no object above it and holds nodes that are objects (Blender's armature object
   // in its FBX export, keyed constant on every frame; its glTF export does not key it). A
   // joint inside a skeleton keyed constant (the CMU skeleton's LHipJoint) stays an object.
   const auto candidate = [&](std::size_t i) {
@@ -295,11 +296,29 @@ GltfTake read_gltf_assimp(const std::string& path) {
     }
     return found;
   };
+  // Candidates that a mesh on a node below them counts for (the zones below): an unskinned
+  // mesh on a node that is no candidate, under no nearer candidate.
+  std::vector<char> owns_mesh_below(nodes.size(), 0);
+  for (std::size_t j = 0; j < nodes.size(); ++j) {
+    if (nodes[j]->mNumMeshes == 0 || candidate(j)) {
+      continue;
+    }
+    const bool unskinned =
+        std::any_of(nodes[j]->mMeshes, nodes[j]->mMeshes + nodes[j]->mNumMeshes,
+                    [&](unsigned m) { return scene->mMeshes[m]->mNumBones == 0; });
+    int p = node_parent[j];
+    while (p >= 0 && !candidate(static_cast<std::size_t>(p))) {
+      p = node_parent[static_cast<std::size_t>(p)];
+    }
+    if (p >= 0 && unskinned) {
+      owns_mesh_below[static_cast<std::size_t>(p)] = 1;
+    }
+  }
   // Once the objects above node i are known.
   const auto container = [&](std::size_t i) {
     const std::string name = nodes[i]->mName.C_Str();
     return candidate_below[i] && moving.count(name) == 0 && bones.count(name) == 0 &&
-           nodes[i]->mNumMeshes == 0 && object_above(i) < 0;
+           nodes[i]->mNumMeshes == 0 && !owns_mesh_below[i] && object_above(i) < 0;
   };
   // Poses for every object on every frame of the grid: a small file can declare many bones
   // and keys far apart in time, so the poses are bounded by what its keys describe (64 poses

@@ -289,7 +289,8 @@ TEST(FbxReader, UnitScaleFactorAndUpAxisDecide) {
 }
 
 // A root keyed without ever moving, with no mesh, above the hand (an armature node) is a
-// container, not an object; the finger, keyed as still, stays one: it has the hand above it.
+// container, not an object; the finger, keyed as still, stays one: it has the hand above it;
+// so does a still root whose mesh is on a child node.
 TEST(FbxReader, AStillRootAboveTheObjectsIsAContainer) {
   const Carry c = carry();
   FbxNode rig{"Rig", -1, {0, 0, 0}, {}, {}, 0.0};
@@ -314,6 +315,23 @@ TEST(FbxReader, AStillRootAboveTheObjectsIsAContainer) {
   EXPECT_EQ(take.objects[*f].parent, h);
   EXPECT_EQ(take.objects[*n].parent, f);
   EXPECT_EQ(take.objects.size(), 4u);  // and the ball
+  // A cabinet that never moves, its mesh on a child node that is not keyed, and a drawer
+  // that slides out of it: the cabinet is an object (its mesh is its zone), not a container.
+  FbxNode cabinet{"Cabinet", -1, {200, 0, 0}, {}, {}, 0.0};
+  FbxNode body{"CabinetBody", 0, {0, 50, 0}, {}, {}, 40.0};
+  FbxNode drawer{"Drawer", 0, {0, 60, 0}, {}, {}, 10.0};
+  for (std::size_t f = 0; f < hand.translation.size(); ++f) {
+    cabinet.translation.push_back(cabinet.rest);
+    drawer.translation.push_back({0.0, 60.0, 0.5 * static_cast<double>(f)});
+  }
+  const test::TempFile with_cabinet(ascii_fbx({cabinet, body, drawer}, 30.0, 1.0, 1),
+                                    "cabinet.fbx");
+  const Take furniture = load_take({with_cabinet.path()});
+  const std::optional<std::size_t> cab = find_object(furniture, "Cabinet");
+  ASSERT_TRUE(cab);
+  EXPECT_GT(furniture.objects[*cab].zone.size(), 1u);
+  EXPECT_FALSE(find_object(furniture, "CabinetBody"));  // not keyed: part of the cabinet
+  EXPECT_EQ(furniture.objects.size(), 2u);
 }
 
 TEST(FbxReader, TheCarriedBallIsStillAgainstTheHand) {
