@@ -28,6 +28,9 @@ set(header "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposit
 cli_test(info_text 0 ARGS info ${take} OUT "frames:   994")
 cli_test(info_json 0 ARGS info --format json ${take} OUT "\"frames\":994,\"file_first_frame\":0,\"fps\":120.0")
 cli_test(detect_runs 0 ARGS detect ${take} OUT "cmu")
+set(blender ${PROJECT_SOURCE_DIR}/tests/data/blender)
+cli_test(info_files_in_two_units 0 ARGS info ${blender}/cmu_131_01_ball_blender.fbx
+         ${blender}/cmu_131_01_ball_blender.glb OUT "declares m, converted to cm")
 cli_test(help 0 ARGS --help OUT "Usage")
 cli_test(info_help 0 ARGS info --help OUT "Examples")
 cli_test(detect_help 0 ARGS detect --help OUT "Examples")
