@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <set>
 #include <string>
@@ -187,11 +188,42 @@ GltfTake read_gltf_assimp(const std::string& path) {
   if (scene->mNumAnimations == 0) {
     throw InputError(path, 0, "no animation, expected an animated " + format + " take");
   }
-  // Channels by node name, from every animation.
-  std::map<std::string, Channel> channels;
-  std::vector<double> key_times;  // seconds, of every key of every channel
+  // Channels by node name. Animations that key nodes of their own are parts of one take
+  // (HUMOTO keeps its object's keys in an animation beside the body's); an animation that
+  // keys a node another one read keys is another take (a file of clips: idle, walk, run) and
+  // is not read. Animations are read by how many nodes they move, most first, then in file
+  // order: the take is the clip that moves most of the rig (Blender's FBX export of every
+  // action also writes the ball's action applied to the armature object, its bones frozen).
+  std::vector<unsigned> order(scene->mNumAnimations);
+  std::iota(order.begin(), order.end(), 0u);
+  std::vector<std::size_t> moved_nodes(scene->mNumAnimations, 0);
   for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
     const aiAnimation* anim = scene->mAnimations[a];
+    std::set<std::string> nodes;
+    for (unsigned c = 0; c < anim->mNumChannels; ++c) {
+      if (!still_channel(*anim->mChannels[c])) {
+        nodes.insert(fbx_chain_node(anim->mChannels[c]->mNodeName.C_Str()));
+      }
+    }
+    moved_nodes[a] = nodes.size();
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](unsigned a, unsigned b) { return moved_nodes[a] > moved_nodes[b]; });
+  std::map<std::string, Channel> channels;
+  std::vector<double> key_times;  // seconds, of every key of every channel
+  std::set<std::string> keyed;    // chain nodes the animations read so far key
+  for (const unsigned a : order) {
+    const aiAnimation* anim = scene->mAnimations[a];
+    const auto node_of = [&](unsigned c) {
+      return fbx_chain_node(anim->mChannels[c]->mNodeName.C_Str());
+    };
+    bool other_take = false;
+    for (unsigned c = 0; c < anim->mNumChannels && !other_take; ++c) {
+      other_take = keyed.count(node_of(c)) != 0;
+    }
+    if (other_take) {
+      continue;
+    }
     const double tps = anim->mTicksPerSecond > 0 ? anim->mTicksPerSecond : 1.0;
     for (unsigned c = 0; c < anim->mNumChannels; ++c) {
       const aiNodeAnim* ch = anim->mChannels[c];
@@ -199,6 +231,9 @@ GltfTake read_gltf_assimp(const std::string& path) {
       append_key_times(ch->mPositionKeys, ch->mNumPositionKeys, tps, key_times);
       append_key_times(ch->mRotationKeys, ch->mNumRotationKeys, tps, key_times);
       append_key_times(ch->mScalingKeys, ch->mNumScalingKeys, tps, key_times);
+    }
+    for (unsigned c = 0; c < anim->mNumChannels; ++c) {
+      keyed.insert(node_of(c));
     }
   }
   if (!std::all_of(key_times.begin(), key_times.end(), [](double t) { return std::isfinite(t); })) {

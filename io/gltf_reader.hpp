@@ -37,6 +37,8 @@ struct GltfTake {
   Eigen::Vector3d up = Eigen::Vector3d::Zero();
 };
 
+// Animations of different nodes are parts of the take; of animations that key the same
+// nodes (clips of other takes) only the one moving the most nodes is read, the first of those.
 // Objects are the nodes that are animated or are bones of a skin, but for containers (a node
 // keyed without ever moving, with no mesh, no bone, no object above it and objects below it:
 // an armature node); an object's parent is its nearest object ancestor. In a file with skins,

@@ -1,8 +1,10 @@
 // Takes as Blender writes them (tests/data/blender/make_blender_exports.py): the bundled CMU
 // take's frames 0-239, imported into Blender in metres, with a ball that rests until frame 80,
 // is carried in the right hand ("rhand") to frame 180, and rests again; exported as binary FBX
-// (centimetres, Y up, every frame baked) and as GLB (metres, every frame sampled). The skeleton
-// must read back as the BVH does, and the ball's constraints must be found where they were made.
+// (centimetres, Y up, every frame baked; also with Blender's default of a stack per action,
+// one of them the ball's action applied to the armature object) and as GLB (metres, every
+// frame sampled). The skeleton must read back as the BVH does, and the ball's constraints must
+// be found where they were made.
 
 #include <gtest/gtest.h>
 
@@ -44,6 +46,7 @@ bool is_fbx(const std::string& file) {
 
 INSTANTIATE_TEST_SUITE_P(FbxAndGlb, BlenderExport,
                          ::testing::Values("cmu_131_01_ball_blender.fbx",
+                                           "cmu_131_01_ball_all_actions_blender.fbx",
                                            "cmu_131_01_ball_blender.glb",
                                            "cmu_131_01_ball_in_hand_blender.glb"));
 

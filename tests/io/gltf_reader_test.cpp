@@ -68,6 +68,63 @@ std::string box_gltf(const std::vector<float>& times, const std::vector<float>& 
          channels + "]," + R"("samplers":[{"input":0,"output":1,"interpolation":"LINEAR"}]}]})";
 }
 
+// Two boxes and two animations, each keying translations (x, 0, 0) at 30 fps: the first
+// moves Box0 on 3 frames (x = 0, 1, 2), the second moves `second_node` on 5 (x = 10...50).
+std::string two_animations_gltf(int second_node) {
+  const std::vector<float> t1 = {0.0f, 1.0f / 30, 2.0f / 30};
+  const std::vector<float> t2 = {0.0f, 1.0f / 30, 2.0f / 30, 3.0f / 30, 4.0f / 30};
+  std::vector<float> data = t1;
+  for (int k = 0; k < 3; ++k) {
+    data.insert(data.end(), {static_cast<float>(k), 0.0f, 0.0f});
+  }
+  data.insert(data.end(), t2.begin(), t2.end());
+  for (int k = 0; k < 5; ++k) {
+    data.insert(data.end(), {10.0f * static_cast<float>(k + 1), 0.0f, 0.0f});
+  }
+  const auto view = [](std::size_t offset, std::size_t bytes) {
+    return R"({"buffer":0,"byteOffset":)" + std::to_string(offset) + R"(,"byteLength":)" +
+           std::to_string(bytes) + "}";
+  };
+  const auto accessor = [](int view, std::size_t count, bool scalar, float max) {
+    return R"({"bufferView":)" + std::to_string(view) + R"(,"componentType":5126,"count":)" +
+           std::to_string(count) + R"(,"type":")" + (scalar ? "SCALAR" : "VEC3") + "\"" +
+           (scalar ? R"(,"min":[0],"max":[)" + std::to_string(max) + "]" : std::string()) + "}";
+  };
+  const auto animation = [](const char* name, int input, int output, int node) {
+    return R"({"name":")" + std::string(name) + R"(","channels":[{"sampler":0,"target":{"node":)" +
+           std::to_string(node) + R"(,"path":"translation"}}],"samplers":[{"input":)" +
+           std::to_string(input) + R"(,"output":)" + std::to_string(output) +
+           R"(,"interpolation":"LINEAR"}]})";
+  };
+  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0,1]}],)"
+         R"("nodes":[{"name":"Box0"},{"name":"Box1"}],"buffers":[{"byteLength":)" +
+         std::to_string(data.size() * 4) + R"(,"uri":"data:application/octet-stream;base64,)" +
+         base64(data) + R"("}],"bufferViews":[)" + view(0, 12) + "," + view(12, 36) + "," +
+         view(48, 20) + "," + view(68, 60) + R"(],"accessors":[)" + accessor(0, 3, true, t1[2]) +
+         "," + accessor(1, 3, false, 0) + "," + accessor(2, 5, true, t2[4]) + "," +
+         accessor(3, 5, false, 0) + R"(],"animations":[)" + animation("Walk", 0, 1, 0) + "," +
+         animation("Run", 2, 3, second_node) + "]}";
+}
+
+// A second animation of the same node is another take (a file of clips): the take is the
+// first one's, not the two mixed (the second's keys on the first's node, on a grid of both).
+TEST(GltfReader, AnAnimationOfNodesAlreadyMovedIsAnotherTake) {
+  const test::TempFile clips(two_animations_gltf(0), "clips.gltf");
+  const GltfTake take = read_gltf(clips.path(), 0);
+  ASSERT_EQ(take.frames, 3u);
+  ASSERT_EQ(take.objects.size(), 1u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_NEAR(take.objects[0].world[k].translation.x(), static_cast<double>(k), 1e-6) << k;
+  }
+  // Animations of different nodes are parts of one take (HUMOTO's body and object).
+  const test::TempFile parts(two_animations_gltf(1), "parts.gltf");
+  const GltfTake both = read_gltf(parts.path(), 0);
+  ASSERT_EQ(both.frames, 5u);
+  ASSERT_EQ(both.objects.size(), 2u);
+  EXPECT_NEAR(both.objects[1].world[4].translation.x(), 50.0, 1e-5);
+  EXPECT_NEAR(both.objects[0].world[4].translation.x(), 2.0, 1e-6);  // held after its keys
+}
+
 TEST(GltfReader, SkippedKeysAreFramesOfTheKeysGrid) {
   // 24 fps keys with frame 3 left out, as exporters that drop redundant keys write them.
   const test::TempFile f(box_gltf({0.0f, 1.0f / 24, 2.0f / 24, 4.0f / 24}, {0, 1, 2, 4}),

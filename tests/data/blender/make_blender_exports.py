@@ -78,6 +78,15 @@ bpy.ops.export_scene.fbx(filepath=OUT, use_selection=False,
                          bake_anim_simplify_factor=0.0)
 print("wrote", OUT, os.path.getsize(OUT), "bytes")
 
+# The same with Blender's default of one animation stack per action: three stacks, the
+# armature's action, the ball's, and the ball's action applied to the armature object (its
+# bones frozen), which a reader must not take for the take.
+ALL = os.path.join(HERE, "cmu_131_01_ball_all_actions_blender.fbx")
+bpy.ops.export_scene.fbx(filepath=ALL, use_selection=False,
+                         object_types={"ARMATURE", "MESH"}, add_leaf_bones=False,
+                         bake_anim=True, bake_anim_simplify_factor=0.0)
+print("wrote", ALL, os.path.getsize(ALL), "bytes")
+
 # The same scene as glTF binary, by Blender's glTF exporter, keys sampled on every frame (a
 # scale that never changes is written as one key).
 GLB = os.path.join(HERE, "cmu_131_01_ball_blender.glb")
