@@ -194,36 +194,32 @@ GltfTake read_gltf_assimp(const std::string& path) {
   // is not read. Animations are read by how many nodes they move, most first, then in file
   // order: the take is the clip that moves most of the rig (Blender's FBX export of every
   // action also writes the ball's action applied to the armature object, its bones frozen).
-  std::vector<unsigned> order(scene->mNumAnimations);
-  std::iota(order.begin(), order.end(), 0u);
-  std::vector<std::size_t> moved_nodes(scene->mNumAnimations, 0);
+  // Per animation, the chain nodes it keys and those it moves (a key that changes them).
+  std::vector<std::set<std::string>> keys(scene->mNumAnimations), moves(scene->mNumAnimations);
   for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
     const aiAnimation* anim = scene->mAnimations[a];
-    std::set<std::string> nodes;
     for (unsigned c = 0; c < anim->mNumChannels; ++c) {
+      const std::string node = fbx_chain_node(anim->mChannels[c]->mNodeName.C_Str());
+      keys[a].insert(node);
       if (!still_channel(*anim->mChannels[c])) {
-        nodes.insert(fbx_chain_node(anim->mChannels[c]->mNodeName.C_Str()));
+        moves[a].insert(node);
       }
     }
-    moved_nodes[a] = nodes.size();
   }
+  std::vector<unsigned> order(scene->mNumAnimations);
+  std::iota(order.begin(), order.end(), 0u);
   std::stable_sort(order.begin(), order.end(),
-                   [&](unsigned a, unsigned b) { return moved_nodes[a] > moved_nodes[b]; });
+                   [&](unsigned a, unsigned b) { return moves[a].size() > moves[b].size(); });
   std::map<std::string, Channel> channels;
   std::vector<double> key_times;  // seconds, of every key of every channel
   std::set<std::string> keyed;    // chain nodes the animations read so far key
+  std::set<std::string> moving;   // and those they move
   for (const unsigned a : order) {
+    if (std::any_of(keys[a].begin(), keys[a].end(),
+                    [&](const std::string& node) { return keyed.count(node) != 0; })) {
+      continue;  // another take
+    }
     const aiAnimation* anim = scene->mAnimations[a];
-    const auto node_of = [&](unsigned c) {
-      return fbx_chain_node(anim->mChannels[c]->mNodeName.C_Str());
-    };
-    bool other_take = false;
-    for (unsigned c = 0; c < anim->mNumChannels && !other_take; ++c) {
-      other_take = keyed.count(node_of(c)) != 0;
-    }
-    if (other_take) {
-      continue;
-    }
     const double tps = anim->mTicksPerSecond > 0 ? anim->mTicksPerSecond : 1.0;
     for (unsigned c = 0; c < anim->mNumChannels; ++c) {
       const aiNodeAnim* ch = anim->mChannels[c];
@@ -232,9 +228,8 @@ GltfTake read_gltf_assimp(const std::string& path) {
       append_key_times(ch->mRotationKeys, ch->mNumRotationKeys, tps, key_times);
       append_key_times(ch->mScalingKeys, ch->mNumScalingKeys, tps, key_times);
     }
-    for (unsigned c = 0; c < anim->mNumChannels; ++c) {
-      keyed.insert(node_of(c));
-    }
+    keyed.insert(keys[a].begin(), keys[a].end());
+    moving.insert(moves[a].begin(), moves[a].end());
   }
   if (!std::all_of(key_times.begin(), key_times.end(), [](double t) { return std::isfinite(t); })) {
     throw InputError(path, 0, "a key time is not a finite number");
@@ -261,14 +256,10 @@ GltfTake read_gltf_assimp(const std::string& path) {
   // bones.
   std::set<std::string> animated;
   std::set<std::string> animated_in_parts;  // chains whose helpers carry keys
-  std::set<std::string> moving;             // chains with a key that changes their transform
   for (const auto& [name, channel] : channels) {
     animated.insert(fbx_chain_node(name));
     if (is_fbx_chain_helper(name)) {
       animated_in_parts.insert(fbx_chain_node(name));
-    }
-    if (!still_channel(*channel.anim)) {
-      moving.insert(fbx_chain_node(name));
     }
   }
   std::set<std::string> bones;
@@ -309,9 +300,9 @@ GltfTake read_gltf_assimp(const std::string& path) {
   }
   // A container is no object: a node keyed without ever moving, with no mesh of its own or
   // below it that would count for it (unskinned, on nodes that are no objects), that is no
-  // skin bone, has no object above it and holds nodes that are objects (Blender's armature object
-  // in its FBX export, keyed constant on every frame; its glTF export does not key it). A
-  // joint inside a skeleton keyed constant (the CMU skeleton's LHipJoint) stays an object.
+  // skin bone, has no object above it and holds nodes that are objects (Blender's armature
+  // object in its FBX export, keyed constant on every frame; its glTF export does not key
+  // it). A joint inside a skeleton keyed constant (the CMU skeleton's LHipJoint) stays one.
   const auto candidate = [&](std::size_t i) {
     const std::string name = nodes[i]->mName.C_Str();
     return !is_fbx_chain_helper(name) && (animated.count(name) != 0 || bones.count(name) != 0);
