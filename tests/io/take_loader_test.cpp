@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -167,17 +168,15 @@ std::string blender_file(const std::string& name) {
   return std::string(STILLPOINT_TEST_DATA) + "/blender/" + name;
 }
 
-// The largest distance (metres) over the frames between object `a + name` and `b + name`
-// of `take`, for every name that both have; their count in *joints.
-double worst_joint_distance(const Take& take, const std::string& a, const std::string& b,
+// The largest distance (metres) over the frames between each object of `take` and the one
+// named partner(its name), for every object that has one; their count in *joints.
+double worst_joint_distance(const Take& take,
+                            const std::function<std::string(const std::string&)>& partner,
                             std::size_t* joints) {
   double worst = 0.0;
   *joints = 0;
   for (const Object& o : take.objects) {
-    if (o.name.rfind(a, 0) != 0) {
-      continue;
-    }
-    const std::optional<std::size_t> k = find_object(take, b + o.name.substr(a.size()));
+    const std::optional<std::size_t> k = find_object(take, partner(o.name));
     if (!k) {
       continue;
     }
@@ -203,7 +202,13 @@ TEST(TakeLoader, ABvhBesideADeclaredUnitIsMeasuredAndConverted) {
   EXPECT_NE(take.unit_reason.find("that is cmu"), std::string::npos) << take.unit_reason;
   EXPECT_NE(take.unit_reason.find("converted to m"), std::string::npos) << take.unit_reason;
   std::size_t joints = 0;
-  EXPECT_LE(worst_joint_distance(take, "body:", "cmu_131_01_ball_blender:", &joints), 1e-5);
+  // "body:Hips" against "cmu_131_01_ball_blender:Hips"...
+  const auto in_glb = [](const std::string& name) {
+    const std::string bvh = "body:";
+    return name.rfind(bvh, 0) == 0 ? "cmu_131_01_ball_blender:" + name.substr(bvh.size())
+                                   : std::string();
+  };
+  EXPECT_LE(worst_joint_distance(take, in_glb, &joints), 1e-5);
   EXPECT_EQ(joints, 31u);
   // A zone is converted with its poses: the hand's reaches its child joints in metres.
   const std::optional<std::size_t> hand = find_object(take, "body:RightWrist");
@@ -291,20 +296,11 @@ TEST(TakeLoader, FilesDeclaringOtherUnitsAreConverted) {
   EXPECT_NE(take.unit_reason.find("declares m, converted to cm"), std::string::npos)
       << take.unit_reason;
   // Both files have the same stem: the second's names end in "#2".
-  double worst = 0.0;
   std::size_t joints = 0;
-  for (const Object& o : take.objects) {
-    const std::optional<std::size_t> k = find_object(take, o.name + "#2");
-    if (k) {
-      ++joints;
-      for (std::size_t f = 0; f < take.frames; ++f) {
-        worst = std::max(worst,
-                         (take.objects[*k].world[f].translation - o.world[f].translation).norm());
-      }
-    }
-  }
+  const double worst = worst_joint_distance(
+      take, [](const std::string& name) { return name + "#2"; }, &joints);
   EXPECT_EQ(joints, 32u);  // and the ball
-  EXPECT_LE(worst * take.metres_per_unit, 1e-5);
+  EXPECT_LE(worst, 1e-5);
 }
 
 TEST(TakeLoader, FilesThatDoNotShareAClockAreRejected) {
