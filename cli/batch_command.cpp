@@ -74,6 +74,7 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err, bool 
     try {
       LoadOptions load;
       load.unit = o.unit;
+      load.clip = o.clip;
       load.threads = per_take;
       const Take take = load_take(takes[i], load);
       const Detection d = detect_constraints(take, o.settings, per_take);

@@ -19,6 +19,7 @@ struct BatchOptions {
   std::size_t shard = 0;            // this shard, 0-based
   std::size_t shards = 1;           // number of shards
   std::optional<Unit> unit;
+  std::string clip;  // glTF and FBX: LoadOptions::clip
   // Files of one take found together (group_take_files: a prop's BVH file with the hands'
   // files); false: every file a take of its own.
   bool group_files = true;

@@ -37,6 +37,7 @@ namespace {
 struct TakeArgs {
   std::vector<std::string> files;
   std::string unit;
+  std::string clip;
   std::string format = "text";
   std::string output;
   std::string html;
@@ -48,6 +49,13 @@ void add_unit_option(CLI::App& cmd, std::string& unit) {
                  "length unit of the files: " + unit_choices() +
                      " (cmu = 1/0.45 inch); guessed from the skeleton's size when absent")
       ->check(CLI::IsMember({"m", "dm", "cm", "mm", "in", "cmu"}));
+}
+
+void add_clip_option(CLI::App& cmd, std::string& clip) {
+  cmd.add_option("--clip", clip,
+                 "glTF and FBX: the animation to read, by name or number (from 1), among "
+                 "those that key the same nodes (default: the one moving the most nodes); "
+                 "`info` lists them");
 }
 
 // A count: digits only, within std::size_t (CLI11 converted "-1" to 2^64 - 1, and sscanf's
@@ -69,6 +77,7 @@ void add_take_args(CLI::App& cmd, TakeArgs& args) {
                  "and a folder stands for the take files in it")
       ->required();
   add_unit_option(cmd, args.unit);
+  add_clip_option(cmd, args.clip);
   cmd.add_option("-o,--output", args.output, "write the report to this file instead of stdout");
   cmd.add_option("--threads", args.threads,
                  "at most this many threads for reading and detection (default: the CPUs "
@@ -83,6 +92,7 @@ std::optional<Unit> unit_of(const std::string& name) {
 LoadOptions load_options(const TakeArgs& args) {
   LoadOptions o;
   o.unit = unit_of(args.unit);
+  o.clip = args.clip;
   o.threads = args.threads;
   return o;
 }
@@ -260,6 +270,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                   "every file a take of its own (default: a prop's BVH file joins the hand or "
                   "body files of its folder with its frame count)");
   add_unit_option(*batch, batch_unit);
+  add_clip_option(*batch, batch_options.clip);
   add_detection_options(*batch, batch_detection);
   batch->footer(
       "A prop in a BVH file of its own (a mug, a ball) is one take with the BVH files of its\n"

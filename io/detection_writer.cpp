@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/clip_listing.hpp"
 #include "io/json_text.hpp"
 #include "io/report_summary.hpp"
 #include "io/text_format.hpp"
@@ -61,6 +62,9 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
                {"metres_per_unit", take.metres_per_unit},
                {"unit_guessed", take.unit_guessed},
                {"unit_reason", take.unit_reason}};
+  if (!take.clips.empty()) {
+    j["take"]["clips"] = clips_json(take);
+  }
   j["parameters"] = parameters(settings);
   Json list = Json::array();
   std::map<std::string, std::size_t> by_kind{{"rigid", 0}, {"line", 0}, {"point", 0}};
@@ -132,6 +136,10 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
                 std::string(unit_name(take.unit)).c_str(), take.metres_per_unit,
                 take.unit_guessed ? "guessed, see --unit" : take.unit_reason.c_str());
   out << line;
+  const std::vector<std::string> clips = clip_lines(take);
+  for (std::size_t i = 0; i < clips.size(); ++i) {
+    out << (i ? "          " : "clips     ") << clips[i] << '\n';
+  }
   std::snprintf(line, sizeof line,
                 "settings  speed tolerance %g m/s, drift tolerance %g m, min duration %g s,\n"
                 "          zone radius %g m, prop radius %g m, noise adaptation %s\n",

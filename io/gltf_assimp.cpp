@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -175,9 +176,38 @@ void fbx_units_and_up(const aiScene& scene, const std::string& path, GltfTake& o
   }
 }
 
+// The index of the clip called `clip`, or numbered `clip` (1-based) when none is called so.
+// Throws InputError naming the file's clips when it has no such clip.
+unsigned clip_index(const std::vector<Clip>& clips, const std::string& clip,
+                    const std::string& path) {
+  for (unsigned a = 0; a < clips.size(); ++a) {
+    if (clips[a].name == clip) {
+      return a;
+    }
+  }
+  unsigned number = 0;
+  const auto [end, ec] = std::from_chars(clip.data(), clip.data() + clip.size(), number);
+  if (ec == std::errc() && end == clip.data() + clip.size() && number >= 1 &&
+      number <= clips.size()) {
+    return number - 1;
+  }
+  constexpr std::size_t kNamesShown = 12;
+  constexpr std::size_t kNameBytes = 80;  // whole, for --clip, unless a name is that long
+  std::string names;
+  for (std::size_t a = 0; a < clips.size() && a < kNamesShown; ++a) {
+    names += (a ? ", " : "") + quote_bytes(clips[a].name, kNameBytes);
+  }
+  if (clips.size() > kNamesShown) {
+    names += ", ...";
+  }
+  throw InputError(path, 0,
+                   "no animation " + quote_bytes(clip, kNameBytes) + ", expected the name or the number (1 to " +
+                       std::to_string(clips.size()) + ") of one of its animations: " + names);
+}
+
 }  // namespace
 
-GltfTake read_gltf_assimp(const std::string& path) {
+GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
   const std::string format = assimp_format_of(path);
   const bool fbx = format == "FBX";
   Assimp::Importer importer;
@@ -206,10 +236,23 @@ GltfTake read_gltf_assimp(const std::string& path) {
       }
     }
   }
+  std::vector<Clip> clips(scene->mNumAnimations);
+  for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
+    clips[a].name = scene->mAnimations[a]->mName.C_Str();
+    if (clips[a].name.empty()) {
+      clips[a].name = "animation " + std::to_string(a + 1);
+    }
+  }
   std::vector<unsigned> order(scene->mNumAnimations);
   std::iota(order.begin(), order.end(), 0u);
   std::stable_sort(order.begin(), order.end(),
                    [&](unsigned a, unsigned b) { return moves[a].size() > moves[b].size(); });
+  if (!clip.empty()) {
+    // The chosen clip first: it is read, and those keying its nodes are not.
+    const unsigned chosen = clip_index(clips, clip, path);
+    order.erase(std::find(order.begin(), order.end(), chosen));
+    order.insert(order.begin(), chosen);
+  }
   std::map<std::string, Channel> channels;
   std::vector<double> key_times;  // seconds, of every key of every channel
   std::set<std::string> keyed;    // chain nodes the animations read so far key
@@ -230,6 +273,7 @@ GltfTake read_gltf_assimp(const std::string& path) {
     }
     keyed.insert(keys[a].begin(), keys[a].end());
     moving.insert(moves[a].begin(), moves[a].end());
+    clips[a].read = true;
   }
   if (!std::all_of(key_times.begin(), key_times.end(), [](double t) { return std::isfinite(t); })) {
     throw InputError(path, 0, "a key time is not a finite number");
@@ -245,6 +289,7 @@ GltfTake read_gltf_assimp(const std::string& path) {
                      " (some frames may be skipped)");
   }
   GltfTake out;
+  out.clips = std::move(clips);
   out.frames = times.size();
   out.frame_time = (times.back() - times.front()) / static_cast<double>(times.size() - 1);
   if (fbx) {

@@ -9,6 +9,6 @@
 namespace stillpoint {
 
 // What read_gltf returns, with every object's `file` left at 0. Throws InputError.
-GltfTake read_gltf_assimp(const std::string& path);
+GltfTake read_gltf_assimp(const std::string& path, const std::string& clip = {});
 
 }  // namespace stillpoint

@@ -113,7 +113,7 @@ std::string assimp_format_of(const std::string& path) {
   return lower_extension(path) == ".fbx" ? "FBX" : "glTF";
 }
 
-GltfTake read_gltf(const std::string& path, std::size_t file_index) {
+GltfTake read_gltf(const std::string& path, std::size_t file_index, const std::string& clip) {
   const std::string format = assimp_format_of(path);
   const std::string helper = helper_path();
   if (helper.empty()) {
@@ -130,8 +130,11 @@ GltfTake read_gltf(const std::string& path, std::size_t file_index) {
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, write_end.fd, STDOUT_FILENO);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  std::vector<char*> argv{const_cast<char*>(helper.c_str()), const_cast<char*>(path.c_str()),
-                          nullptr};
+  std::vector<char*> argv{const_cast<char*>(helper.c_str()), const_cast<char*>(path.c_str())};
+  if (!clip.empty()) {
+    argv.push_back(const_cast<char*>(clip.c_str()));
+  }
+  argv.push_back(nullptr);
   pid_t pid = 0;
   const int spawned = posix_spawn(&pid, helper.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -167,6 +170,9 @@ GltfTake read_gltf(const std::string& path, std::size_t file_index) {
   GltfTake take = read_gltf_stream(bytes, path);
   for (Object& o : take.objects) {
     o.file = file_index;
+  }
+  for (Clip& c : take.clips) {
+    c.file = file_index;
   }
   return take;
 }

@@ -35,10 +35,13 @@ struct GltfTake {
   // The file's up axis (FBX UpAxis and UpAxisSign), a unit coordinate axis; zero when the file
   // does not say (glTF: +Y by its specification, left to the caller).
   Eigen::Vector3d up = Eigen::Vector3d::Zero();
+  std::vector<Clip> clips;  // every animation of the file, in file order; `file` left at 0
 };
 
 // Animations of different nodes are parts of the take; of animations that key the same
-// nodes (clips of other takes) only the one moving the most nodes is read, the first of those.
+// nodes (clips of other takes) only one is read: the one named `clip` (its name, or its
+// 1-based number in the file when no animation has that name) when given, otherwise the one
+// moving the most nodes, the first of those. Every animation is listed in `clips`.
 // Objects are the nodes that are animated or are bones of a skin, but for containers (a node
 // keyed without ever moving, with no mesh, no bone, no object above it and objects below it:
 // an armature node); an object's parent is its nearest object ancestor. In a file with skins,
@@ -49,8 +52,9 @@ struct GltfTake {
 // that are not animated (an animated empty carrying its mesh on a child node; skinned
 // meshes only on the object's own node). Throws InputError naming the file for anything
 // Assimp cannot read, a file without animation, keys on no regular grid, a non-uniform scale
-// or an FBX UnitScaleFactor that is not a positive number.
-GltfTake read_gltf(const std::string& path, std::size_t file_index);
+// or an FBX UnitScaleFactor that is not a positive number, and for a `clip` the file does
+// not have.
+GltfTake read_gltf(const std::string& path, std::size_t file_index, const std::string& clip = {});
 
 // "FBX" for a path ending in .fbx (any case), else "glTF": the format named in messages.
 std::string assimp_format_of(const std::string& path);

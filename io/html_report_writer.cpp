@@ -1,3 +1,4 @@
+#include "io/clip_listing.hpp"
 #include "io/html_report_writer.hpp"
 
 #include <algorithm>
@@ -245,8 +246,11 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
       << num(take.duration()) << " s)</td></tr>\n"
       << "<tr><th>unit</th><td>" << unit_name(take.unit) << " (" << num(take.metres_per_unit)
       << " m per unit; " << (take.unit_guessed ? "guessed: " : "") << escape(take.unit_reason)
-      << ")</td></tr>\n"
-      << "<tr><th>speed tolerance</th><td>" << num(settings.speed_tolerance) << " m/s"
+      << ")</td></tr>\n";
+  for (const std::string& line : clip_lines(take)) {
+    out << "<tr><th>clips</th><td>" << escape(line) << "</td></tr>\n";
+  }
+  out << "<tr><th>speed tolerance</th><td>" << num(settings.speed_tolerance) << " m/s"
       << (settings.adapt_to_noise ? ", raised to each pair's jitter" : "") << "</td></tr>\n"
       << "<tr><th>drift tolerance</th><td>" << num(settings.drift_tolerance) << " m</td></tr>\n"
       << "<tr><th>min duration</th><td>" << num(settings.min_duration) << " s</td></tr>\n"

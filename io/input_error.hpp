@@ -9,15 +9,15 @@
 
 namespace stillpoint {
 
-// Bytes of a file quoted in an error message: at most 32 characters, in single quotes,
-// non-printable ones as '?' (a name read from a binary file may hold any byte).
-inline std::string quote_bytes(std::string_view bytes) {
+// Bytes of a file quoted in an error message: at most `most` characters (then "..."), in
+// single quotes, non-printable ones as '?' (a name read from a binary file may hold any byte).
+inline std::string quote_bytes(std::string_view bytes, std::size_t most = 32) {
   std::string s = "'";
-  for (std::size_t i = 0; i < bytes.size() && i < 32; ++i) {
+  for (std::size_t i = 0; i < bytes.size() && i < most; ++i) {
     const unsigned char c = static_cast<unsigned char>(bytes[i]);
     s += (c >= 0x20 && c < 0x7f) ? static_cast<char>(c) : '?';
   }
-  if (bytes.size() > 32) {
+  if (bytes.size() > most) {
     s += "...";
   }
   return s + "'";

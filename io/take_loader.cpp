@@ -131,7 +131,8 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
         frame_time = bvh.frame_time;
         per_file.push_back(bvh_objects(bvh, f, options.threads));
       } else if (ext == ".glb" || ext == ".gltf" || ext == ".fbx") {
-        GltfTake gltf = read_gltf(path, f);
+        GltfTake gltf = read_gltf(path, f, options.clip);
+        take.clips.insert(take.clips.end(), gltf.clips.begin(), gltf.clips.end());
         frames = gltf.frames;
         frame_time = gltf.frame_time;
         per_file.push_back(std::move(gltf.objects));
@@ -204,6 +205,11 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
                                 : std::string()));
     }
     take.files.push_back(path);
+  }
+  if (!options.clip.empty() && take.clips.empty()) {
+    throw InputError(paths[0], 0,
+                     "has no animation clips, expected a glTF or FBX file for --clip (BVH and C3D "
+                     "files hold one take each)");
   }
   take.fps = fps_from_frame_time(take.frame_time);
 

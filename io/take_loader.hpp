@@ -16,6 +16,10 @@ struct LoadOptions {
   // Threads for reading and posing large BVH files (0: one per CPU); results do not depend
   // on it.
   std::size_t threads = 0;
+  // glTF and FBX files: the animation to read, by name or 1-based number, among those that
+  // key the same nodes (read_gltf); empty for the one moving the most nodes. A take with no
+  // glTF or FBX file is an error then.
+  std::string clip{};
 };
 
 // Whether `path` names a file load_take reads, by its extension (.bvh, .c3d, .fbx, .glb, .gltf,

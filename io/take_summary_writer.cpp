@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/clip_listing.hpp"
 #include "io/json_text.hpp"
 
 namespace stillpoint {
@@ -44,7 +45,12 @@ void write_take_summary_text(std::ostream& out, const Take& take) {
   out.flags(flags);
   out << "unit:     " << unit_name(take.unit) << " (" << take.metres_per_unit << " m per unit; "
       << (take.unit_guessed ? "guessed: " : "") << take.unit_reason << ")\n"
-      << "objects:  " << take.objects.size() << '\n';
+      ;
+  const std::vector<std::string> clips = clip_lines(take);
+  for (std::size_t i = 0; i < clips.size(); ++i) {
+    out << (i ? "          " : "clips:    ") << clips[i] << '\n';
+  }
+  out << "objects:  " << take.objects.size() << '\n';
   for (std::size_t i = 0; i < take.objects.size(); ++i) {
     if (!take.objects[i].parent) {
       write_tree(out, take, i, 0);
@@ -91,6 +97,7 @@ void write_take_summary_json(std::ostream& out, const Take& take) {
     objects.push_back(std::move(e));
   }
   j["objects"] = std::move(objects);
+  j["clips"] = clips_json(take);
   nlohmann::ordered_json plates = nlohmann::ordered_json::array();
   for (const ForcePlate& p : take.force_plates) {
     nlohmann::ordered_json e;

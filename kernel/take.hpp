@@ -68,6 +68,14 @@ struct ForcePlate {
   std::vector<std::pair<std::size_t, std::size_t>> loaded(double newtons) const;
 };
 
+// An animation of a glTF or FBX file (a clip: idle, walk, run) and whether the take was read
+// from it. Several clips are read when they key different nodes (a body and its prop).
+struct Clip {
+  std::size_t file = 0;  // index into Take::files
+  std::string name;      // the file's name for it, or "animation N" (1-based) when it has none
+  bool read = false;
+};
+
 struct Take {
   std::vector<std::string> files;  // as given, in order
   std::size_t frames = 0;
@@ -85,6 +93,8 @@ struct Take {
   // and reports then infer it from where the feet are.
   Eigen::Vector3d up = Eigen::Vector3d::Zero();
   std::vector<ForcePlate> force_plates;
+  // Every animation of its glTF and FBX files, in file order; empty for BVH and C3D.
+  std::vector<Clip> clips;
 
   double duration() const { return frames > 1 ? static_cast<double>(frames - 1) / fps : 0.0; }
 };

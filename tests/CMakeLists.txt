@@ -36,6 +36,7 @@ add_executable(stillpoint_tests
   io/decimal_test.cpp
   io/gltf_reader_test.cpp
   io/gltf_stream_test.cpp
+  io/clip_listing_test.cpp
   io/fbx_reader_test.cpp
   io/blender_export_test.cpp
   io/frame_grid_test.cpp

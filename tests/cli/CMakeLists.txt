@@ -31,6 +31,20 @@ cli_test(detect_runs 0 ARGS detect ${take} OUT "cmu")
 set(blender ${PROJECT_SOURCE_DIR}/tests/data/blender)
 cli_test(info_files_in_two_units 0 ARGS info ${blender}/cmu_131_01_ball_blender.fbx
          ${blender}/cmu_131_01_ball_blender.glb OUT "declares m, converted to cm")
+# Blender's export of every action: three animation stacks, listed with the ones read; --clip
+# picks another (by number here: ARGS are split at '|', which Blender's names hold), and a clip
+# the file lacks is one line naming its clips.
+set(actions ${blender}/cmu_131_01_ball_all_actions_blender.fbx)
+cli_test(info_lists_clips 0 ARGS info ${actions}
+         OUT "clips:    1 '[^']*BallAction', 2 '[^']*' \\(read\\), 3 'Ball.BallAction' \\(read\\)\n")
+cli_test(detect_clip_by_number 0 ARGS detect --clip 1 ${actions}
+         OUT "clips     1 '[^']*BallAction' \\(read\\), 2 '[^']*', 3 'Ball.BallAction' \\(read\\)\n")
+cli_test(detect_json_lists_clips 0 ARGS detect --format json --clip 2 ${actions}
+         OUT "\"clips\":\\[{[^]]*\"number\":3,\"name\":\"Ball.BallAction\",\"read\":true}\\]")
+cli_test(clip_not_in_file 1 ARGS info --clip Run ${actions}
+         ERR "^stillpoint: error: [^\n]*all_actions_blender.fbx: no animation 'Run', expected the name or the number \\(1 to 3\\) of one of its animations: '[^']*BallAction', '[^']*', 'Ball.BallAction'\n?$")
+cli_test(clip_of_a_bvh_take 1 ARGS info --clip 1 ${take}
+         ERR "^stillpoint: error: [^\n]*start_walk_stop.bvh: has no animation clips, expected a glTF or FBX file for --clip [^\n]*\n?$")
 cli_test(help 0 ARGS --help OUT "Usage")
 cli_test(info_help 0 ARGS info --help OUT "Examples")
 cli_test(detect_help 0 ARGS detect --help OUT "Examples")

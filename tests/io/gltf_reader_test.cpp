@@ -123,6 +123,44 @@ TEST(GltfReader, AnAnimationOfNodesAlreadyMovedIsAnotherTake) {
   ASSERT_EQ(both.objects.size(), 2u);
   EXPECT_NEAR(both.objects[1].world[4].translation.x(), 50.0, 1e-5);
   EXPECT_NEAR(both.objects[0].world[4].translation.x(), 2.0, 1e-6);  // held after its keys
+  ASSERT_EQ(both.clips.size(), 2u);
+  EXPECT_TRUE(both.clips[0].read && both.clips[1].read);
+}
+
+// Every clip is listed with whether it was read, and a clip may be chosen by name or by its
+// 1-based number; the one chosen replaces the default among those keying the same node.
+TEST(GltfReader, AClipIsChosenByNameOrNumber) {
+  const test::TempFile clips(two_animations_gltf(0), "clips.gltf");
+  const GltfTake walk = read_gltf(clips.path(), 0);
+  ASSERT_EQ(walk.clips.size(), 2u);
+  EXPECT_EQ(walk.clips[0].name, "Walk");
+  EXPECT_EQ(walk.clips[1].name, "Run");
+  EXPECT_TRUE(walk.clips[0].read);
+  EXPECT_FALSE(walk.clips[1].read);
+  for (const char* choice : {"Run", "2"}) {
+    const GltfTake run = read_gltf(clips.path(), 3, choice);
+    ASSERT_EQ(run.frames, 5u) << choice;
+    ASSERT_EQ(run.objects.size(), 1u);
+    for (std::size_t k = 0; k < 5; ++k) {
+      EXPECT_NEAR(run.objects[0].world[k].translation.x(), 10.0 * static_cast<double>(k + 1),
+                  1e-5);
+    }
+    EXPECT_FALSE(run.clips[0].read);
+    EXPECT_TRUE(run.clips[1].read);
+    EXPECT_EQ(run.clips[1].file, 3u);
+  }
+  EXPECT_EQ(read_gltf(clips.path(), 0, "1").frames, 3u);
+  for (const std::string missing : {"Sprint", "0", "3", "run"}) {
+    try {
+      read_gltf(clips.path(), 0, missing);
+      ADD_FAILURE() << missing;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.message(), "no animation '" + missing +
+                                 "', expected the name or the number (1 to 2) of one of its "
+                                 "animations: 'Walk', 'Run'");
+      EXPECT_EQ(e.file(), clips.path());
+    }
+  }
 }
 
 TEST(GltfReader, SkippedKeysAreFramesOfTheKeysGrid) {

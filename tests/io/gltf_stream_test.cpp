@@ -16,6 +16,7 @@ GltfTake sample() {
   t.metres_per_unit = 0.0254;
   t.unit_reason = "FBX UnitScaleFactor 2.54 (centimetres per unit)";
   t.up = {0.0, 0.0, -1.0};
+  t.clips = {{0, "idle", false}, {0, "walk", true}};
   for (int k = 0; k < 2; ++k) {
     Object o;
     o.name = k == 0 ? "Hips" : "mug";
@@ -51,6 +52,11 @@ TEST(GltfStream, RoundTripIsExact) {
   EXPECT_EQ(back.metres_per_unit, t.metres_per_unit);
   EXPECT_EQ(back.unit_reason, t.unit_reason);
   EXPECT_EQ(back.up, t.up);
+  ASSERT_EQ(back.clips.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(back.clips[k].name, t.clips[k].name);
+    EXPECT_EQ(back.clips[k].read, t.clips[k].read);
+  }
   for (std::size_t k = 0; k < 2; ++k) {
     EXPECT_EQ(back.objects[k].name, t.objects[k].name);
     EXPECT_EQ(back.objects[k].parent, t.objects[k].parent);
