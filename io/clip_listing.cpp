@@ -45,10 +45,8 @@ nlohmann::ordered_json clips_json(const Take& take) {
   for (std::size_t k = 0; k < take.clips.size(); ++k) {
     const Clip& c = take.clips[k];
     number = k > 0 && take.clips[k - 1].file == c.file ? number + 1 : 1;
-    list.push_back({{"file", take.files[c.file]},
-                    {"number", number},
-                    {"name", c.name},
-                    {"read", c.read}});
+    list.push_back(
+        {{"file", take.files[c.file]}, {"number", number}, {"name", c.name}, {"read", c.read}});
   }
   return list;
 }

@@ -11,8 +11,7 @@ TEST(ClipListing, ListsFilesOfSeveralClipsNumberedFromOne) {
   Take take;
   take.files = {"clips.fbx"};
   take.clips = {{0, "idle", false}, {0, "walk", true}, {0, "run\nfast", false}};
-  EXPECT_EQ(clip_lines(take),
-            std::vector<std::string>{"1 'idle', 2 'walk' (read), 3 'run?fast'"});
+  EXPECT_EQ(clip_lines(take), std::vector<std::string>{"1 'idle', 2 'walk' (read), 3 'run?fast'"});
   const nlohmann::ordered_json j = clips_json(take);
   ASSERT_EQ(j.size(), 3u);
   EXPECT_EQ(j[2]["number"], 3);

@@ -140,6 +140,31 @@ TEST(DetectionWriter, TextCsvAndHtmlCountTheInterpolatedFramesToo) {
   EXPECT_NE(html.str().find(", 3 frames interpolated"), std::string::npos);
 }
 
+// A file of several clips: every report says which were read, so that none is left out
+// unannounced; takes without clips (BVH, C3D) say nothing of them.
+TEST(DetectionWriter, ReportsListTheClipsOfAFileOfSeveral) {
+  Take take = markers();
+  take.files = {"clips.fbx"};
+  std::ostringstream plain_text, plain_json;
+  write_detection_text(plain_text, take, DetectionSettings{}, {}, DetectionCounts{});
+  write_detection_json(plain_json, take, DetectionSettings{}, {}, DetectionCounts{});
+  EXPECT_EQ(plain_text.str().find("\nclips "), std::string::npos);
+  EXPECT_FALSE(nlohmann::json::parse(plain_json.str())["take"].contains("clips"));
+  take.clips = {{0, "idle", false}, {0, "walk & run", true}};
+  std::ostringstream text, json, html;
+  write_detection_text(text, take, DetectionSettings{}, {}, DetectionCounts{});
+  EXPECT_NE(text.str().find("\nclips     1 'idle', 2 'walk & run' (read)\n"), std::string::npos)
+      << text.str();
+  write_detection_json(json, take, DetectionSettings{}, {}, DetectionCounts{});
+  const nlohmann::json j = nlohmann::json::parse(json.str());
+  ASSERT_EQ(j["take"]["clips"].size(), 2u);
+  EXPECT_EQ(j["take"]["clips"][1]["name"], "walk & run");
+  EXPECT_EQ(j["take"]["clips"][1]["read"], true);
+  write_html_report(html, take, DetectionSettings{}, {}, DetectionCounts{});
+  EXPECT_NE(html.str().find("<th>clips</th><td>1 'idle', 2 'walk &amp; run' (read)</td>"),
+            std::string::npos);
+}
+
 TEST(DetectionWriter, ReportsCountTheConstraintsImpliedThroughTheWorld) {
   const Take take = markers();
   const std::vector<Constraint> constraints = {constraint(1, std::nullopt, 0, 6)};
