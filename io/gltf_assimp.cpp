@@ -201,8 +201,9 @@ unsigned clip_index(const std::vector<Clip>& clips, const std::string& clip,
     names += ", ...";
   }
   throw InputError(path, 0,
-                   "no animation " + quote_bytes(clip, kNameBytes) + ", expected the name or the number (1 to " +
-                       std::to_string(clips.size()) + ") of one of its animations: " + names);
+                   "no animation " + quote_bytes(clip, kNameBytes) +
+                       ", expected the name or the number (1 to " + std::to_string(clips.size()) +
+                       ") of one of its animations: " + names);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-#include "io/clip_listing.hpp"
 #include "io/html_report_writer.hpp"
+#include "io/clip_listing.hpp"
 
 #include <algorithm>
 #include <cmath>

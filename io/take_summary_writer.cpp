@@ -44,8 +44,7 @@ void write_take_summary_text(std::ostream& out, const Take& take) {
       << "duration: " << std::fixed << std::setprecision(3) << take.duration() << " s\n";
   out.flags(flags);
   out << "unit:     " << unit_name(take.unit) << " (" << take.metres_per_unit << " m per unit; "
-      << (take.unit_guessed ? "guessed: " : "") << take.unit_reason << ")\n"
-      ;
+      << (take.unit_guessed ? "guessed: " : "") << take.unit_reason << ")\n";
   const std::vector<std::string> clips = clip_lines(take);
   for (std::size_t i = 0; i < clips.size(); ++i) {
     out << (i ? "          " : "clips:    ") << clips[i] << '\n';

@@ -142,8 +142,7 @@ TEST(GltfReader, AClipIsChosenByNameOrNumber) {
     ASSERT_EQ(run.frames, 5u) << choice;
     ASSERT_EQ(run.objects.size(), 1u);
     for (std::size_t k = 0; k < 5; ++k) {
-      EXPECT_NEAR(run.objects[0].world[k].translation.x(), 10.0 * static_cast<double>(k + 1),
-                  1e-5);
+      EXPECT_NEAR(run.objects[0].world[k].translation.x(), 10.0 * static_cast<double>(k + 1), 1e-5);
     }
     EXPECT_FALSE(run.clips[0].read);
     EXPECT_TRUE(run.clips[1].read);
