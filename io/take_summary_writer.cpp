@@ -96,7 +96,6 @@ void write_take_summary_json(std::ostream& out, const Take& take) {
     objects.push_back(std::move(e));
   }
   j["objects"] = std::move(objects);
-  j["clips"] = clips_json(take);
   nlohmann::ordered_json plates = nlohmann::ordered_json::array();
   for (const ForcePlate& p : take.force_plates) {
     nlohmann::ordered_json e;
@@ -107,6 +106,7 @@ void write_take_summary_json(std::ostream& out, const Take& take) {
     plates.push_back(std::move(e));
   }
   j["force_plates"] = std::move(plates);
+  j["clips"] = clips_json(take);
   out << json_text(j) << '\n';
 }
 
