@@ -116,6 +116,7 @@ void emit(const std::string& path, std::ostream& out,
 
 int run_info(const TakeArgs& args, std::ostream& out) {
   const Take take = load_take(args.files, load_options(args));
+  stop_workers();  // the last parallel loop is done
   emit(args.output, out, [&](std::ostream& o) {
     if (args.format == "json") {
       write_take_summary_json(o, take);
@@ -131,6 +132,8 @@ int run_detect(const TakeArgs& args, const DetectionSettings& settings, std::ost
   start_workers(thread_count(args.threads) - 1);
   const Take take = load_take(args.files, load_options(args));
   const Detection d = detect_constraints(take, settings, args.threads);
+  stop_workers();  // the last parallel loop is done: the workers leave while the reports are
+                   // written
   const DetectionCounts counts{d.pairs, d.elementary, d.prop_examined_with_holder,
                                d.implied_through_world};
   if (!args.html.empty()) {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #ifdef __linux__
 #include <pthread.h>
@@ -48,6 +49,7 @@ struct Job {
 struct Worker {
   std::atomic<bool> claimed{false};  // by a caller of run_with_workers, until the job is done
   std::atomic<Job*> job{nullptr};    // set (under `mutex`) by the caller that claimed it
+  bool quit = false;                 // under `mutex`: leave the loop (stop_workers)
   std::mutex mutex;
   std::condition_variable wake;
   std::thread thread;
@@ -56,11 +58,14 @@ struct Worker {
     if (worker_start_hook != nullptr) {
       worker_start_hook();
     }
-    const auto ready = [this] { return job.load(std::memory_order_acquire) != nullptr; };
+    const auto ready = [this] { return job.load(std::memory_order_acquire) != nullptr || quit; };
     for (;;) {
       {
         std::unique_lock<std::mutex> lock(mutex);
         wake.wait(lock, ready);
+        if (quit) {
+          return;  // stop_workers: no job is given to a worker any more
+        }
       }
       Job* j = job.load(std::memory_order_acquire);
       j->task.fn(j->task.context);
@@ -99,6 +104,28 @@ class Pool {
     } catch (const std::exception&) {
       // No more threads or memory to be had: the workers running share the work.
     }
+  }
+
+  // No task runs (stop_workers' contract). The stopped workers' objects are kept, never
+  // destroyed: their threads may still be leaving.
+  void stop() noexcept {
+    const std::lock_guard<std::mutex> lock(start_mutex_);
+    const std::size_t n = count_.load(std::memory_order_relaxed);
+    for (std::size_t i = 0; i < n; ++i) {
+      Worker& w = *workers_[i];
+      {
+        const std::lock_guard<std::mutex> worker_lock(w.mutex);
+        w.quit = true;
+      }
+      w.wake.notify_one();
+      w.thread.detach();
+      try {
+        retired_.push_back(std::move(workers_[i]));
+      } catch (const std::exception&) {
+        workers_[i].release();  // left to the process's end, as it would have been
+      }
+    }
+    count_.store(0, std::memory_order_release);
   }
 
   void run(std::size_t helpers, const WorkerTask& task) {
@@ -141,7 +168,8 @@ class Pool {
  private:
   std::mutex start_mutex_;
   std::array<std::unique_ptr<Worker>, kMaxWorkers> workers_;
-  std::atomic<std::size_t> count_{0};  // workers_[0, count_) are started
+  std::atomic<std::size_t> count_{0};             // workers_[0, count_) are started
+  std::vector<std::unique_ptr<Worker>> retired_;  // stopped by stop()
 };
 
 // Never destroyed: at exit the workers sleep, and the process ends them.
@@ -154,6 +182,10 @@ Pool& pool() {
 
 void start_workers(std::size_t count) {
   pool().start(count);
+}
+
+void stop_workers() {
+  pool().stop();
 }
 
 void run_with_workers(std::size_t helpers, const WorkerTask& task) {

@@ -2,7 +2,8 @@
 // The process's worker threads, shared by every parallel_for (kernel/parallel_for.hpp).
 //
 // Workers are started once, as early as the caller likes (`stillpoint detect` starts them
-// before it reads the files), and kept until the process exits; between tasks they sleep.
+// before it reads the files), and kept until the last parallel loop is done (stop_workers)
+// or the process exits; between tasks they sleep.
 // One command runs up to three parallel loops (reading, posing, detection): on the project's
 // VMs a new thread took 0.2 to 3 ms to start running, against 6 to 25 ms for a whole take,
 // and its heap had to be prepared each time (docs/benchmarks.md). Spinning between tasks
@@ -31,6 +32,12 @@ inline void (*worker_start_hook)() = nullptr;
 // Starts workers until `count` exist (at most kMaxWorkers; fewer when the system refuses
 // threads). Calling it early lets the threads start while the caller reads its input.
 void start_workers(std::size_t count);
+
+// Ends the workers, when the last parallel loop of a command is done: each is woken now and
+// leaves while the caller goes on, so the process's exit need not wake it (on the project's
+// VMs, ending a sleeping thread at exit added about 1 ms to every run, docs/benchmarks.md).
+// Call it when no task runs. Later tasks start new workers.
+void stop_workers();
 
 // Runs `task` on the calling thread and on `helpers` idle workers, and returns once all of
 // them have returned from it. Workers busy with another task (a parallel loop inside a

@@ -36,5 +36,32 @@ TEST(WorkerPool, AllIdleWorkersAskedForAreEngagedOnce) {
   EXPECT_EQ(std::set<std::thread::id>(context.ids.begin(), context.ids.end()).size(), 4u);
 }
 
+// Stopped workers leave, and the next task has new ones: the same number of threads take
+// part, none of them a stopped worker still running a task.
+TEST(WorkerPool, AfterStopTasksStartNewWorkers) {
+  struct Context {
+    std::mutex mutex;
+    std::vector<std::thread::id> ids;
+  };
+  const auto run = [](Context& context) {
+    run_with_workers(2, {[](void* c) {
+                           auto* ctx = static_cast<Context*>(c);
+                           const std::lock_guard<std::mutex> lock(ctx->mutex);
+                           ctx->ids.push_back(std::this_thread::get_id());
+                         },
+                         &context});
+  };
+  start_workers(2);
+  Context before;
+  run(before);
+  stop_workers();
+  stop_workers();  // nothing left to stop
+  Context after;
+  run(after);
+  EXPECT_EQ(std::set<std::thread::id>(before.ids.begin(), before.ids.end()).size(), 3u);
+  EXPECT_EQ(std::set<std::thread::id>(after.ids.begin(), after.ids.end()).size(), 3u);
+  EXPECT_EQ(after.ids.size(), 3u);
+}
+
 }  // namespace
 }  // namespace stillpoint
