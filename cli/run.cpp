@@ -166,7 +166,10 @@ int run_compare(const CompareArgs& args, std::ostream& out) {
   std::string source = args.labels;  // the file the labels come from
   if (!args.heuristic.empty()) {
     const ReportTake t = read_report_take(args.report);
-    labels = heuristic_contacts(load_take(t.files, {unit_of(t.unit)}), args.heuristic);
+    LoadOptions load;
+    load.unit = unit_of(t.unit);
+    load.clip = t.clip;
+    labels = heuristic_contacts(load_take(t.files, load), args.heuristic);
     source = t.files.empty() ? args.report : t.files.front();
   } else {
     const std::string& l = args.labels;

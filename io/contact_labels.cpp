@@ -204,6 +204,7 @@ ReportTake read_report_take(const std::string& path) {
   try {
     t.files = j["take"].at("files").get<std::vector<std::string>>();
     t.unit = j["take"].value("unit", std::string());
+    t.clip = j["take"].value("clip", std::string());
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path, 0, std::string("malformed report: ") + e.what());
   }

@@ -31,6 +31,7 @@ ContactLabels read_report_contacts(const std::string& path);
 struct ReportTake {
   std::vector<std::string> files;
   std::string unit;
+  std::string clip;  // the --clip it was read with; empty for the default
 };
 ReportTake read_report_take(const std::string& path);
 

@@ -62,6 +62,9 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
                {"metres_per_unit", take.metres_per_unit},
                {"unit_guessed", take.unit_guessed},
                {"unit_reason", take.unit_reason}};
+  if (!take.clip.empty()) {
+    j["take"]["clip"] = take.clip;  // as asked for, so that the take can be read again
+  }
   if (!take.clips.empty()) {
     j["take"]["clips"] = clips_json(take);
   }

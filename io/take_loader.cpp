@@ -211,6 +211,7 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
                      "has no animation clips, expected a glTF or FBX file for --clip (BVH and C3D "
                      "files hold one take each)");
   }
+  take.clip = options.clip;
   take.fps = fps_from_frame_time(take.frame_time);
 
   // Names used by more than one file take the file stem as a prefix.

@@ -95,6 +95,8 @@ struct Take {
   std::vector<ForcePlate> force_plates;
   // Every animation of its glTF and FBX files, in file order; empty for BVH and C3D.
   std::vector<Clip> clips;
+  // The clip asked for when read (--clip: a name or a 1-based number); empty for the default.
+  std::string clip;
 
   double duration() const { return frames > 1 ? static_cast<double>(frames - 1) / fps : 0.0; }
 };

@@ -108,6 +108,26 @@ TEST_F(CompareTest, HeuristicsRunOnTheReportsTake) {
   }
 }
 
+// A report of a clip other than the default names it, and the heuristics read that clip
+// again: in Blender's export of every action, clip 1 moves the whole armature as the ball
+// (still, carried, still), which the heuristics see as the report does; the default clip is
+// the walk, on which they agree far less (f1 0.3 to 0.5).
+TEST(Compare, HeuristicsReadTheReportsClip) {
+  const std::string fbx =
+      std::string(STILLPOINT_TEST_DATA) + "/blender/cmu_131_01_ball_all_actions_blender.fbx";
+  const test::TempFile report("", "clip.json");
+  ASSERT_EQ(run_cli({"detect", "--clip", "1", "--format", "json", "-o", report.path(), fbx}), 0);
+  EXPECT_EQ(read_report_take(report.path()).clip, "1");
+  std::string out;
+  ASSERT_EQ(run_cli({"compare", report.path(), "--heuristic", "lafan1", "--format", "json"}, &out),
+            0);
+  const auto j = nlohmann::json::parse(out);
+  ASSERT_EQ(j["names"].size(), 4u);
+  for (const auto& n : j["names"]) {
+    EXPECT_GT(n["f1"].get<double>(), 0.9) << n["name"];
+  }
+}
+
 TEST_F(CompareTest, BadLabelsNameFileAndLine) {
   const test::TempFile bad("frame,LeftAnkle\n0,1\n1,2\n", "bad.csv");
   std::string err;
