@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -58,9 +59,13 @@ std::vector<std::vector<std::string>> batch_takes(const std::vector<std::string>
 int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err, bool progress) {
   const std::vector<std::vector<std::string>> takes =
       batch_takes(o.inputs, o.shard, o.shards, o.group_files);
-  std::vector<std::string> lines(takes.size());
-  std::vector<std::string> errors(takes.size());  // empty for a take that succeeded
-  std::vector<std::size_t> found(takes.size(), 0);
+  // Per take, its lines: one, or with every_clip one per clip read.
+  struct Result {
+    std::string line;
+    std::string error;  // empty for a take that succeeded
+    std::size_t found = 0;
+  };
+  std::vector<std::vector<Result>> results(takes.size());
   std::atomic<std::size_t> done{0};
   std::mutex progress_mutex;
   const auto t0 = std::chrono::steady_clock::now();
@@ -70,30 +75,57 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err, bool 
   const std::size_t running = std::min(jobs, std::max<std::size_t>(1, takes.size()));
   const std::size_t per_take = std::max<std::size_t>(1, jobs / running);
   parallel_for(takes.size(), running, [&](std::size_t i) {
-    std::ostringstream line;
-    try {
-      LoadOptions load;
-      load.unit = o.unit;
-      load.clip = o.clip;
-      load.threads = per_take;
-      const Take take = load_take(takes[i], load);
-      const Detection d = detect_constraints(take, o.settings, per_take);
-      write_detection_json(
-          line, take, o.settings, d.constraints,
-          {d.pairs, d.elementary, d.prop_examined_with_holder, d.implied_through_world});
-      found[i] = d.constraints.size();
-    } catch (const std::exception& e) {
-      // One bad take never loses the others: it becomes an error line.
-      errors[i] = e.what();
-      nlohmann::ordered_json j{{"file", takes[i].front()}};
-      if (takes[i].size() > 1) {
-        j["files"] = takes[i];
+    // Detects the take read with `clip`; its clips when it was read.
+    const auto run_one = [&](const std::string& clip) {
+      Result r;
+      std::vector<Clip> clips;
+      std::ostringstream line;
+      try {
+        LoadOptions load;
+        load.unit = o.unit;
+        load.clip = clip;
+        load.threads = per_take;
+        const Take take = load_take(takes[i], load);
+        clips = take.clips;
+        const Detection d = detect_constraints(take, o.settings, per_take);
+        write_detection_json(
+            line, take, o.settings, d.constraints,
+            {d.pairs, d.elementary, d.prop_examined_with_holder, d.implied_through_world});
+        r.found = d.constraints.size();
+      } catch (const std::exception& e) {
+        // One bad take never loses the others: it becomes an error line.
+        r.error = e.what();
+        nlohmann::ordered_json j{{"file", takes[i].front()}};
+        if (takes[i].size() > 1) {
+          j["files"] = takes[i];
+        }
+        if (!clip.empty()) {
+          j["clip"] = clip;
+        }
+        j["error"] = r.error;
+        line.str("");
+        line << json_text(j) << '\n';
       }
-      j["error"] = errors[i];
-      line.str("");
-      line << json_text(j) << '\n';
+      r.line = line.str();
+      results[i].push_back(std::move(r));
+      return clips;
+    };
+    const std::vector<Clip> clips = run_one(o.clip);
+    if (o.every_clip) {
+      // The clips the take as read left out, by their number in their file, each number once
+      // (--clip N applies to every glTF and FBX file of the take).
+      std::set<std::size_t> left_out;
+      std::size_t number = 0;
+      for (std::size_t k = 0; k < clips.size(); ++k) {
+        number = k > 0 && clips[k - 1].file == clips[k].file ? number + 1 : 1;
+        if (!clips[k].read) {
+          left_out.insert(number);
+        }
+      }
+      for (const std::size_t n : left_out) {
+        run_one(std::to_string(n));
+      }
     }
-    lines[i] = line.str();
     const std::size_t n = ++done;
     if (progress) {
       const std::lock_guard<std::mutex> lock(progress_mutex);
@@ -117,11 +149,14 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err, bool 
     }
     sink = &file;
   }
-  std::size_t bad = 0, constraints = 0;
-  for (std::size_t i = 0; i < takes.size(); ++i) {
-    *sink << lines[i];
-    bad += !errors[i].empty();
-    constraints += found[i];
+  std::size_t count = 0, bad = 0, constraints = 0;
+  for (const std::vector<Result>& take : results) {
+    for (const Result& r : take) {
+      *sink << r.line;
+      ++count;
+      bad += !r.error.empty();
+      constraints += r.found;
+    }
   }
   sink->flush();
   if (!*sink) {
@@ -132,12 +167,13 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err, bool 
   char summary[256];
   std::snprintf(summary, sizeof summary,
                 "stillpoint batch: %zu take%s, %zu ok, %zu failed, %zu constraints, %.2f s\n",
-                takes.size(), takes.size() == 1 ? "" : "s", takes.size() - bad, bad, constraints,
-                seconds);
+                count, count == 1 ? "" : "s", count - bad, bad, constraints, seconds);
   err << summary;
-  for (std::size_t i = 0; i < takes.size(); ++i) {
-    if (!errors[i].empty()) {
-      err << "stillpoint: error: " << errors[i] << '\n';
+  for (const std::vector<Result>& take : results) {
+    for (const Result& r : take) {
+      if (!r.error.empty()) {
+        err << "stillpoint: error: " << r.error << '\n';
+      }
     }
   }
   return bad > 0 ? kExitInputError : kExitOk;

@@ -20,6 +20,9 @@ struct BatchOptions {
   std::size_t shards = 1;           // number of shards
   std::optional<Unit> unit;
   std::string clip;  // glTF and FBX: LoadOptions::clip
+  // glTF and FBX: every clip a take of its own, one line each: the take as read by default,
+  // then the take read with each clip it did not read (`--clip N`, N its number in the file).
+  bool every_clip = false;
   // Files of one take found together (group_take_files: a prop's BVH file with the hands'
   // files); false: every file a take of its own.
   bool group_files = true;
@@ -35,7 +38,8 @@ std::vector<std::vector<std::string>> batch_takes(const std::vector<std::string>
                                                   bool group_files = true);
 
 // Runs every take, writes one line per take in take order (the detect JSON, or
-// {"file": ..., "error": ...}, with "files" for a take of several), a progress bar on `err`
+// {"file": ..., "error": ...}, with "files" for a take of several, and "clip" for a clip
+// read with every_clip), a progress bar on `err`
 // when it is a terminal (`progress`), and a summary line on `err`. Returns 0, or 1 if any
 // take failed.
 int run_batch(const BatchOptions& options, std::ostream& out, std::ostream& err, bool progress);

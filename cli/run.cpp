@@ -277,6 +277,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                   "body files of its folder with its frame count)");
   add_unit_option(*batch, batch_unit);
   add_clip_option(*batch, batch_options.clip);
+  batch->add_flag("--every-clip", batch_options.every_clip,
+                  "glTF and FBX: every clip a take of its own, one line each (the take as read, "
+                  "then with --clip N for each clip it left out)");
   add_detection_options(*batch, batch_detection);
   batch->footer(
       "A prop in a BVH file of its own (a mug, a ball) is one take with the BVH files of its\n"

@@ -227,6 +227,48 @@ TEST(Batch, KeepsEveryGoodTakeAndNamesTheBrokenOne) {
   EXPECT_THROW(batch_takes({dir + "/missing"}, 0, 1), InputError);
 }
 
+std::vector<nlohmann::json> json_lines(const std::string& text) {
+  std::istringstream lines(text);
+  std::string line;
+  std::vector<nlohmann::json> rows;
+  while (std::getline(lines, line)) {
+    rows.push_back(nlohmann::json::parse(line));
+  }
+  return rows;
+}
+
+// With --every-clip, a file of clips gives a line per take it holds: Blender's export of
+// every action reads clips 2 and 3 by default, and clip 1 (with clip 3, of another node)
+// is the other take; a file of one clip, or of clips of different nodes, stays one line.
+TEST(Batch, EveryClipIsATakeOfItsOwn) {
+  const std::string blender = std::string(STILLPOINT_TEST_DATA) + "/blender/";
+  const std::string actions = blender + "cmu_131_01_ball_all_actions_blender.fbx";
+  const std::string glb = blender + "cmu_131_01_ball_blender.glb";
+  std::string out, err;
+  ASSERT_EQ(run_cli({"batch", actions, glb}, &out, &err), 0) << err;
+  EXPECT_EQ(json_lines(out).size(), 2u);
+  ASSERT_EQ(run_cli({"batch", "--every-clip", actions, glb}, &out, &err), 0) << err;
+  const std::vector<nlohmann::json> rows = json_lines(out);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_NE(err.find("3 takes, 3 ok"), std::string::npos) << err;
+  EXPECT_FALSE(rows[0]["take"].contains("clip"));
+  EXPECT_EQ(rows[1]["take"]["clip"], "1");
+  const auto read = [](const nlohmann::json& row) {
+    std::vector<bool> flags;
+    for (const auto& c : row["take"]["clips"]) {
+      flags.push_back(c["read"].get<bool>());
+    }
+    return flags;
+  };
+  EXPECT_EQ(read(rows[0]), (std::vector<bool>{false, true, true}));
+  EXPECT_EQ(read(rows[1]), (std::vector<bool>{true, false, true}));
+  EXPECT_EQ(read(rows[2]), (std::vector<bool>{true, true}));
+  EXPECT_FALSE(rows[2]["take"].contains("clip"));
+  // The same as the take read with --clip 1 on its own.
+  ASSERT_EQ(run_cli({"detect", "--clip", "1", "--format", "json", actions}, &out), 0);
+  EXPECT_EQ(nlohmann::json::parse(out)["constraints"], rows[1]["constraints"]);
+}
+
 TEST(Batch, APropFileAndTheHandsOfItsFolderAreOneTake) {
   STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(shared);
   const test::TempFile anchor("", "unused");
