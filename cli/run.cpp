@@ -145,6 +145,8 @@ int run_detect(const TakeArgs& args, const DetectionSettings& settings, std::ost
       write_detection_json(o, take, settings, d.constraints, counts);
     } else if (args.format == "csv") {
       write_constraints_csv(o, take, d.constraints);
+    } else if (args.format == "contacts") {
+      write_contact_csv(o, world_contacts(take, d.constraints, d.examined_against_world));
     } else {
       write_detection_text(o, take, settings, d.constraints, counts);
     }
@@ -220,8 +222,12 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   DetectionOptions detect_options;
   CLI::App* detect = app.add_subcommand("detect", "find the geometric constraints of a take");
   add_take_args(*detect, detect_args);
-  detect->add_option("--format", detect_args.format, "text (default), json or csv")
-      ->check(CLI::IsMember({"text", "json", "csv"}));
+  detect
+      ->add_option("--format", detect_args.format,
+                   "text (default), json, csv (a row per constraint) or contacts (a row per "
+                   "frame, a 0/1 column per object examined against the world: the labels "
+                   "compare reads)")
+      ->check(CLI::IsMember({"text", "json", "csv", "contacts"}));
   detect->add_option("--html", detect_args.html,
                      "also write a self-contained HTML report (timeline, top view) to this file");
   add_detection_options(*detect, detect_options);
@@ -231,7 +237,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       "  stillpoint detect --unit cm --format json -o walk.json --html walk.html walk.bvh\n"
       "  stillpoint detect --references world,Ball --objects RightHand,Ball dance.bvh\n"
       "  stillpoint detect --references all --drift-tolerance 0.01 take.bvh\n"
-      "  stillpoint detect --references world --format csv trial.c3d");
+      "  stillpoint detect --references world --format csv trial.c3d\n"
+      "  stillpoint detect --format contacts -o contacts.csv walk.bvh");
 
   CompareArgs compare_args;
   CLI::App* compare = app.add_subcommand(

@@ -21,20 +21,72 @@
 namespace stillpoint {
 namespace {
 
+// The fields of a CSV line, trailing spaces and a carriage return dropped; a field that
+// starts with a double quote runs to the closing one ("" inside is a quote).
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
   std::string cell;
-  std::stringstream ss(line);
-  while (std::getline(ss, cell, ',')) {
+  bool quoted = false;  // inside a quoted field
+  const auto finish = [&] {
     while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' ')) {
       cell.pop_back();
     }
-    out.push_back(cell);
+    out.push_back(std::move(cell));
+    cell.clear();
+  };
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cell += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cell += c;
+      }
+    } else if (c == '"' && cell.empty()) {
+      quoted = true;
+    } else if (c == ',') {
+      finish();
+    } else {
+      cell += c;
+    }
   }
-  if (!line.empty() && line.back() == ',') {
-    out.emplace_back();
-  }
+  finish();
   return out;
+}
+
+// A CSV field: quoted when it holds a comma or a quote, control characters as '?'.
+std::string csv_field(const std::string& name) {
+  std::string s;
+  bool quote = false;
+  for (const char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    quote = quote || c == ',' || c == '"';
+    s += u < 0x20 || u == 0x7f ? std::string(1, '?')
+         : c == '"'            ? std::string("\"\"")
+                               : std::string(1, c);
+  }
+  return quote ? "\"" + s + "\"" : s;
+}
+
+// Per frame of `frames`, whether one of `intervals` ([start, end], inclusive, within the
+// frames) covers it. Sorted first, so that overlapping intervals cost their union.
+std::vector<bool> covered(std::size_t frames,
+                          std::vector<std::pair<std::size_t, std::size_t>> intervals) {
+  std::sort(intervals.begin(), intervals.end());
+  std::vector<bool> contact(frames, false);
+  std::size_t marked = 0;  // frames before this are marked where they should be
+  for (const auto& [s, e] : intervals) {
+    if (e + 1 > marked) {
+      const std::size_t from = std::max(s, marked);
+      std::fill(contact.begin() + static_cast<std::ptrdiff_t>(from),
+                contact.begin() + static_cast<std::ptrdiff_t>(e + 1), true);
+      marked = e + 1;
+    }
+  }
+  return contact;
 }
 
 nlohmann::json read_json(const std::string& path) {
@@ -178,23 +230,45 @@ ContactLabels read_report_contacts(const std::string& path) {
                            std::to_string(labels.frames) + " frames");
     }
     for (auto& v : intervals) {
-      std::sort(v.begin(), v.end());
-      std::vector<bool> contact(labels.frames, false);
-      std::size_t marked = 0;  // frames before this are marked where they should be
-      for (const auto& [s, e] : v) {
-        if (e + 1 > marked) {
-          const std::size_t from = std::max(s, marked);
-          std::fill(contact.begin() + static_cast<std::ptrdiff_t>(from),
-                    contact.begin() + static_cast<std::ptrdiff_t>(e + 1), true);
-          marked = e + 1;
-        }
-      }
-      labels.contact.push_back(std::move(contact));
+      labels.contact.push_back(covered(labels.frames, std::move(v)));
     }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path, 0, std::string("malformed report: ") + e.what());
   }
   return labels;
+}
+
+ContactLabels world_contacts(const Take& take, const std::vector<Constraint>& constraints,
+                             const std::vector<std::size_t>& objects) {
+  ContactLabels labels;
+  labels.frames = take.frames;
+  labels.fps = take.fps;
+  for (const std::size_t o : objects) {
+    std::vector<std::pair<std::size_t, std::size_t>> intervals;
+    for (const Constraint& c : constraints) {
+      if (c.object == o && !c.reference) {
+        intervals.emplace_back(c.start, c.end);
+      }
+    }
+    labels.names.push_back(take.objects[o].name);
+    labels.contact.push_back(covered(take.frames, std::move(intervals)));
+  }
+  return labels;
+}
+
+void write_contact_csv(std::ostream& out, const ContactLabels& labels) {
+  std::string line = "frame";
+  for (const std::string& name : labels.names) {
+    line += ',' + csv_field(name);
+  }
+  out << line << '\n';
+  for (std::size_t f = 0; f < labels.frames; ++f) {
+    line = std::to_string(f);
+    for (const std::vector<bool>& contact : labels.contact) {
+      line += contact[f] ? ",1" : ",0";
+    }
+    out << line << '\n';
+  }
 }
 
 ReportTake read_report_take(const std::string& path) {

@@ -3,9 +3,11 @@
 // report, or computed by the common public heuristics.
 
 #include <cstddef>
+#include <ostream>
 #include <string>
 #include <vector>
 
+#include "kernel/constraint.hpp"
 #include "kernel/take.hpp"
 
 namespace stillpoint {
@@ -18,9 +20,21 @@ struct ContactLabels {
 };
 
 // A CSV with header `frame,NAME1,NAME2,...` and one row per frame (0/1 values, frames
-// 0..N-1 in order), the layout of LAFAN1- and HumanML3D-style contact arrays. Throws
+// 0..N-1 in order), the layout of LAFAN1- and HumanML3D-style contact arrays; a field may be
+// quoted ("a,b", with "" for a quote). Throws
 // InputError naming the file and line for anything else.
 ContactLabels read_contact_csv(const std::string& path);
+
+// Per frame, whether a constraint of each of `objects` (indices into take.objects, columns in
+// that order) against the world covers it: the labels read_report_contacts reads from the
+// report of `constraints`, with a column also for an object examined and never still.
+ContactLabels world_contacts(const Take& take, const std::vector<Constraint>& constraints,
+                             const std::vector<std::size_t>& objects);
+
+// The CSV read_contact_csv reads: `frame,NAME1,NAME2,...`, then per frame its number and a 0
+// or 1 per name. A name with a comma or a double quote is quoted as CSV does (read_contact_csv
+// reads it back); control characters in names are written as '?', so a row is one line.
+void write_contact_csv(std::ostream& out, const ContactLabels& labels);
 
 // A stillpoint JSON report (schema stillpoint/1): a segment is in contact on a frame when a
 // constraint against the world covers it. Every object that has one is listed. Throws

@@ -35,10 +35,17 @@ Detection detect_constraints(const Take& take, const DetectionSettings& settings
   d.pairs = pairs.size();
   d.prop_examined_with_holder.assign(take.objects.size(), 0);
   for (const ObjectPair& p : pairs) {
+    if (!p.reference) {
+      d.examined_against_world.push_back(p.object);
+    }
     if (p.reference && take.objects[p.object].prop != take.objects[*p.reference].prop) {
       d.prop_examined_with_holder[take.objects[p.object].prop ? p.object : *p.reference] = 1;
     }
   }
+  std::sort(d.examined_against_world.begin(), d.examined_against_world.end());
+  d.examined_against_world.erase(
+      std::unique(d.examined_against_world.begin(), d.examined_against_world.end()),
+      d.examined_against_world.end());
   std::vector<std::vector<Constraint>> per_pair(pairs.size());
   std::vector<std::size_t> elementary_count(pairs.size(), 0);
   // A thread for every 1 000 pair-frames: with the workers started while the files are read

@@ -21,6 +21,8 @@ struct Detection {
   // Per object: 1 for a prop examined against some object that is no prop (either way
   // round), which could have held it.
   std::vector<char> prop_examined_with_holder;
+  // The objects examined against the world, in take order.
+  std::vector<std::size_t> examined_against_world;
   PairTolerances tolerances;  // the settings in the take's unit and frame rate
 };
 

@@ -88,6 +88,25 @@ TEST_F(CompareTest, OwnLabelsGiveF1One) {
   }
 }
 
+// detect --format contacts writes the labels compare reads: a column per object examined
+// against the world (the bundled take's 31 segments), agreeing with the report on every frame.
+TEST_F(CompareTest, DetectsContactLabelsAreTheReportsOwn) {
+  const test::TempFile labels("", "contacts.csv");
+  ASSERT_EQ(run_cli({"detect", "--format", "contacts", "-o", labels.path(), test::bundled_take()}),
+            0);
+  const ContactLabels written = read_contact_csv(labels.path());
+  EXPECT_EQ(written.names.size(), 31u);
+  EXPECT_EQ(written.frames, reference_.frames);
+  std::string out;
+  ASSERT_EQ(run_cli({"compare", report_.path(), labels.path(), "--format", "json"}, &out), 0);
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["names"].size(), reference_.names.size());
+  for (const auto& n : j["names"]) {
+    EXPECT_EQ(n["f1"], 1.0) << n["name"];
+    EXPECT_EQ(n["false_positive"], 0) << n["name"];
+  }
+}
+
 TEST_F(CompareTest, ShiftedLabelsGiveOnsetErrorTwo) {
   const test::TempFile labels(labels_csv(reference_, {"LeftAnkle"}, 2), "l.csv");
   std::string out;

@@ -6,7 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <optional>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "io/input_error.hpp"
 #include "test_support.hpp"
@@ -67,6 +70,61 @@ TEST(ContactLabels, OverlappingConstraintsCostTheirUnion) {
   EXPECT_EQ(std::count(labels.contact[0].begin(), labels.contact[0].end(), true), 16777216);
   EXPECT_EQ(std::count(labels.contact[1].begin(), labels.contact[1].end(), true), 2);
   EXPECT_TRUE(labels.contact[1][3] && labels.contact[1][4] && !labels.contact[1][5]);
+}
+
+// A report's contacts as labels: per object asked for, in that order, the frames a
+// constraint against the world covers (their union), none for an object never still, and
+// nothing from constraints against another object.
+TEST(ContactLabels, WorldContactsOfADetection) {
+  Take take;
+  take.frames = 10;
+  take.fps = 100.0;
+  for (const char* name : {"Hips", "Left, foot", "Box"}) {
+    Object o;
+    o.name = name;
+    take.objects.push_back(o);
+  }
+  const auto constraint = [](std::size_t object, std::optional<std::size_t> reference,
+                             std::size_t start, std::size_t end) {
+    Constraint c;
+    c.object = object;
+    c.reference = reference;
+    c.start = start;
+    c.end = end;
+    return c;
+  };
+  const std::vector<Constraint> found = {constraint(1, std::nullopt, 2, 5),
+                                         constraint(1, std::nullopt, 4, 7), constraint(1, 2, 0, 9),
+                                         constraint(2, std::nullopt, 8, 9)};
+  const ContactLabels labels = world_contacts(take, found, {1, 0, 2});
+  ASSERT_EQ(labels.names, (std::vector<std::string>{"Left, foot", "Hips", "Box"}));
+  EXPECT_EQ(labels.contact[0],
+            (std::vector<bool>{false, false, true, true, true, true, true, true, false, false}));
+  EXPECT_EQ(labels.contact[1], std::vector<bool>(10, false));
+  EXPECT_EQ(std::count(labels.contact[2].begin(), labels.contact[2].end(), true), 2);
+  // Written and read back as a label CSV: the name with a comma is quoted.
+  std::ostringstream csv;
+  write_contact_csv(csv, labels);
+  EXPECT_EQ(csv.str().substr(0, csv.str().find('\n')), "frame,\"Left, foot\",Hips,Box");
+  EXPECT_EQ(csv.str().substr(csv.str().rfind('\n', csv.str().size() - 2) + 1), "9,0,0,1\n");
+  const test::TempFile f(csv.str(), "labels.csv");
+  const ContactLabels back = read_contact_csv(f.path());
+  EXPECT_EQ(back.frames, 10u);
+  EXPECT_EQ(back.names, labels.names);
+  EXPECT_EQ(back.contact, labels.contact);
+}
+
+TEST(ContactLabels, CsvNamesMayBeQuoted) {
+  const test::TempFile f("frame,\"a \"\"b\"\", c\",d\n0,1,0\n1,0,1\n", "labels.csv");
+  const ContactLabels labels = read_contact_csv(f.path());
+  ASSERT_EQ(labels.names, (std::vector<std::string>{"a \"b\", c", "d"}));
+  EXPECT_EQ(labels.contact[0], (std::vector<bool>{true, false}));
+  // Written back, quoted again; a control character becomes '?', so a row stays one line.
+  ContactLabels odd = labels;
+  odd.names[1] = "d\ne";
+  std::ostringstream csv;
+  write_contact_csv(csv, odd);
+  EXPECT_EQ(csv.str(), "frame,\"a \"\"b\"\", c\",d?e\n0,1,0\n1,0,1\n");
 }
 
 }  // namespace
