@@ -93,8 +93,11 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err, bool 
             {d.pairs, d.elementary, d.prop_examined_with_holder, d.implied_through_world});
         r.found = d.constraints.size();
       } catch (const std::exception& e) {
-        // One bad take never loses the others: it becomes an error line.
-        r.error = e.what();
+        // One bad take never loses the others: it becomes an error line, naming the take's
+        // file (an InputError's message does already; an unknown --objects name does not).
+        r.error = dynamic_cast<const InputError*>(&e) != nullptr
+                      ? std::string(e.what())
+                      : takes[i].front() + ": " + e.what();
         nlohmann::ordered_json j{{"file", takes[i].front()}};
         if (takes[i].size() > 1) {
           j["files"] = takes[i];

@@ -244,6 +244,13 @@ TEST(Batch, KeepsEveryGoodTakeAndNamesTheBrokenOne) {
   EXPECT_EQ(run_cli({"batch", dir, "--jobs", "-1"}, &out, &err), kExitUsage);
   EXPECT_NE(err.find("--jobs: expected a whole number, found '-1'"), std::string::npos) << err;
   EXPECT_THROW(batch_takes({dir + "/missing"}, 0, 1), InputError);
+  // A take without an object asked for fails on its own, its error naming its file.
+  EXPECT_EQ(run_cli({"batch", dir + "/a_good.bvh", "--objects", "LeftAnkle,Box"}, &out, &err),
+            kExitInputError);
+  EXPECT_NE(err.find("stillpoint: error: " + dir + "/a_good.bvh: unknown object 'Box'"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(out.find("a_good.bvh: unknown object 'Box'"), std::string::npos) << out;
 }
 
 std::vector<nlohmann::json> json_lines(const std::string& text) {
