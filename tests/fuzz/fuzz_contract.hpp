@@ -29,12 +29,13 @@ inline std::string write_file(const std::string& path, const char* bytes, std::s
 
 // Aborts (a fault for libFuzzer) unless the run succeeded, or failed with exit code 1 and one
 // line naming `path` from a reader's own checks: load_take reports an exception a reader let
-// escape as "cannot be read (...)", one line naming the file for the user, but a fault of
-// the reader here.
+// escape as "PATH: cannot be read (...)", one line naming the file for the user, but a fault
+// of the reader here. (As the line's start only: a message may quote the input's bytes, and
+// libFuzzer learns the strings compared and writes them into its inputs.)
 inline void expect_exit_contract(int rc, const std::string& err, const std::string& path,
                                  const char* command) {
   const bool one_line = !err.empty() && err.find('\n') == err.size() - 1;
-  const bool escaped = err.find(": cannot be read (") != std::string::npos;
+  const bool escaped = err.rfind("stillpoint: error: " + path + ": cannot be read (", 0) == 0;
   if (rc == 0 || (rc == 1 && one_line && !escaped && err.find(path) != std::string::npos)) {
     return;
   }
