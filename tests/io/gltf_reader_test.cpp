@@ -34,76 +34,77 @@ std::string base64(const std::vector<float>& values) {
   return out;
 }
 
-// `boxes` nodes, "Box" (one) or "Box0", "Box1", ..., whose translations are keyed at `times`
-// (seconds) to (x, 0, 0), linearly, all by one sampler.
-std::string box_gltf(const std::vector<float>& times, const std::vector<float>& xs, int boxes = 1) {
-  std::vector<float> data = times;
-  for (const float x : xs) {
-    data.insert(data.end(), {x, 0.0f, 0.0f});
+// An animation of translations (x, 0, 0) keyed at `times` (seconds), linearly, on `nodes`
+// (all by one sampler); unnamed when `name` is empty.
+struct KeyedTranslation {
+  std::string name;
+  std::vector<int> nodes;
+  std::vector<float> times;
+  std::vector<float> xs;
+};
+
+// `boxes` nodes, "Box" (one) or "Box0", "Box1", ..., and `animations`, in one buffer: each
+// animation's times, then its positions.
+std::string keyed_gltf(int boxes, const std::vector<KeyedTranslation>& animations) {
+  std::vector<float> data;
+  std::string views, accessors, anims;
+  for (std::size_t a = 0; a < animations.size(); ++a) {
+    const KeyedTranslation& k = animations[a];
+    const std::size_t offset = data.size() * 4;
+    const std::string count = std::to_string(k.times.size());
+    data.insert(data.end(), k.times.begin(), k.times.end());
+    for (const float x : k.xs) {
+      data.insert(data.end(), {x, 0.0f, 0.0f});
+    }
+    const std::string sep = a ? "," : "";
+    views += sep + R"({"buffer":0,"byteOffset":)" + std::to_string(offset) + R"(,"byteLength":)" +
+             std::to_string(k.times.size() * 4) + R"(},{"buffer":0,"byteOffset":)" +
+             std::to_string(offset + k.times.size() * 4) + R"(,"byteLength":)" +
+             std::to_string(k.xs.size() * 12) + "}";
+    const std::string input = std::to_string(2 * a), output = std::to_string(2 * a + 1);
+    accessors += sep + R"({"bufferView":)" + input + R"(,"componentType":5126,"count":)" + count +
+                 R"(,"type":"SCALAR","min":[)" + std::to_string(k.times.front()) + R"(],"max":[)" +
+                 std::to_string(k.times.back()) + R"(]},{"bufferView":)" + output +
+                 R"(,"componentType":5126,"count":)" + count + R"(,"type":"VEC3"})";
+    std::string channels;
+    for (std::size_t n = 0; n < k.nodes.size(); ++n) {
+      channels += std::string(n ? "," : "") + R"({"sampler":0,"target":{"node":)" +
+                  std::to_string(k.nodes[n]) + R"(,"path":"translation"}})";
+    }
+    anims += sep + "{" + (k.name.empty() ? std::string() : R"("name":")" + k.name + R"(",)") +
+             R"("channels":[)" + channels + R"(],"samplers":[{"input":)" + input + R"(,"output":)" +
+             output + R"(,"interpolation":"LINEAR"}]})";
   }
-  const std::size_t n = times.size();
-  const std::string count = std::to_string(n);
-  std::string scene_nodes, nodes, channels;
+  std::string scene_nodes, nodes;
   for (int k = 0; k < boxes; ++k) {
     const std::string i = std::to_string(k);
     scene_nodes += (k ? "," : "") + i;
     nodes += std::string(k ? "," : "") + R"({"name":"Box)" + (boxes > 1 ? i : "") + R"("})";
-    channels += std::string(k ? "," : "") + R"({"sampler":0,"target":{"node":)" + i +
-                R"(,"path":"translation"}})";
   }
   return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[)" + scene_nodes +
-         R"(]}],"nodes":[)" + nodes +
-         "],"
-         R"("buffers":[{"byteLength":)" +
+         R"(]}],"nodes":[)" + nodes + R"(],"buffers":[{"byteLength":)" +
          std::to_string(data.size() * 4) + R"(,"uri":"data:application/octet-stream;base64,)" +
-         base64(data) + R"("}],)" + R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":)" +
-         std::to_string(n * 4) + R"(},{"buffer":0,"byteOffset":)" + std::to_string(n * 4) +
-         R"(,"byteLength":)" + std::to_string(n * 12) + R"(}],)" +
-         R"("accessors":[{"bufferView":0,"componentType":5126,"count":)" + count +
-         R"(,"type":"SCALAR","min":[)" + std::to_string(times.front()) + R"(],"max":[)" +
-         std::to_string(times.back()) + R"(]},)" +
-         R"({"bufferView":1,"componentType":5126,"count":)" + count +
-         R"(,"type":"VEC3"}],)"
-         R"("animations":[{"channels":[)" +
-         channels + "]," + R"("samplers":[{"input":0,"output":1,"interpolation":"LINEAR"}]}]})";
+         base64(data) + R"("}],"bufferViews":[)" + views + R"(],"accessors":[)" + accessors +
+         R"(],"animations":[)" + anims + "]}";
 }
 
-// Two boxes and two animations, each keying translations (x, 0, 0) at 30 fps: the first
-// moves Box0 on 3 frames (x = 0, 1, 2), the second moves `second_node` on 5 (x = 10...50).
+// `boxes` nodes whose translations are keyed at `times` to (x, 0, 0), by one animation.
+std::string box_gltf(const std::vector<float>& times, const std::vector<float>& xs, int boxes = 1) {
+  std::vector<int> all(static_cast<std::size_t>(boxes));
+  for (int k = 0; k < boxes; ++k) {
+    all[static_cast<std::size_t>(k)] = k;
+  }
+  return keyed_gltf(boxes, {{"", all, times, xs}});
+}
+
+// Two boxes and two animations at 30 fps: "Walk" moves Box0 on 3 frames (x = 0, 1, 2), "Run"
+// moves `second_node` on 5 (x = 10...50).
 std::string two_animations_gltf(int second_node) {
-  const std::vector<float> t1 = {0.0f, 1.0f / 30, 2.0f / 30};
-  const std::vector<float> t2 = {0.0f, 1.0f / 30, 2.0f / 30, 3.0f / 30, 4.0f / 30};
-  std::vector<float> data = t1;
-  for (int k = 0; k < 3; ++k) {
-    data.insert(data.end(), {static_cast<float>(k), 0.0f, 0.0f});
-  }
-  data.insert(data.end(), t2.begin(), t2.end());
-  for (int k = 0; k < 5; ++k) {
-    data.insert(data.end(), {10.0f * static_cast<float>(k + 1), 0.0f, 0.0f});
-  }
-  const auto view = [](std::size_t offset, std::size_t bytes) {
-    return R"({"buffer":0,"byteOffset":)" + std::to_string(offset) + R"(,"byteLength":)" +
-           std::to_string(bytes) + "}";
-  };
-  const auto accessor = [](int view, std::size_t count, bool scalar, float max) {
-    return R"({"bufferView":)" + std::to_string(view) + R"(,"componentType":5126,"count":)" +
-           std::to_string(count) + R"(,"type":")" + (scalar ? "SCALAR" : "VEC3") + "\"" +
-           (scalar ? R"(,"min":[0],"max":[)" + std::to_string(max) + "]" : std::string()) + "}";
-  };
-  const auto animation = [](const char* name, int input, int output, int node) {
-    return R"({"name":")" + std::string(name) + R"(","channels":[{"sampler":0,"target":{"node":)" +
-           std::to_string(node) + R"(,"path":"translation"}}],"samplers":[{"input":)" +
-           std::to_string(input) + R"(,"output":)" + std::to_string(output) +
-           R"(,"interpolation":"LINEAR"}]})";
-  };
-  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0,1]}],)"
-         R"("nodes":[{"name":"Box0"},{"name":"Box1"}],"buffers":[{"byteLength":)" +
-         std::to_string(data.size() * 4) + R"(,"uri":"data:application/octet-stream;base64,)" +
-         base64(data) + R"("}],"bufferViews":[)" + view(0, 12) + "," + view(12, 36) + "," +
-         view(48, 20) + "," + view(68, 60) + R"(],"accessors":[)" + accessor(0, 3, true, t1[2]) +
-         "," + accessor(1, 3, false, 0) + "," + accessor(2, 5, true, t2[4]) + "," +
-         accessor(3, 5, false, 0) + R"(],"animations":[)" + animation("Walk", 0, 1, 0) + "," +
-         animation("Run", 2, 3, second_node) + "]}";
+  return keyed_gltf(2, {{"Walk", {0}, {0.0f, 1.0f / 30, 2.0f / 30}, {0, 1, 2}},
+                        {"Run",
+                         {second_node},
+                         {0.0f, 1.0f / 30, 2.0f / 30, 3.0f / 30, 4.0f / 30},
+                         {10, 20, 30, 40, 50}}});
 }
 
 // A second animation of the same node is another take (a file of clips): the take is the
