@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/run.hpp"
+#include "io/clip_listing.hpp"
 #include "io/detection_writer.hpp"
 #include "io/input_error.hpp"
 #include "io/json_text.hpp"
@@ -117,12 +118,11 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err, bool 
     if (o.every_clip) {
       // The clips the take as read left out, by their number in their file, each number once
       // (--clip N applies to every glTF and FBX file of the take).
+      const std::vector<std::size_t> numbers = clip_numbers(clips);
       std::set<std::size_t> left_out;
-      std::size_t number = 0;
       for (std::size_t k = 0; k < clips.size(); ++k) {
-        number = k > 0 && clips[k - 1].file == clips[k].file ? number + 1 : 1;
         if (!clips[k].read) {
-          left_out.insert(number);
+          left_out.insert(numbers[k]);
         }
       }
       for (const std::size_t n : left_out) {

@@ -2,23 +2,20 @@
 
 #include <cstddef>
 
-namespace stillpoint {
-namespace {
+#include "kernel/ascii.hpp"
 
-std::string printable(const std::string& name) {
-  std::string s = name;
-  for (char& c : s) {
-    const unsigned char u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f) {
-      c = '?';
-    }
+namespace stillpoint {
+
+std::vector<std::size_t> clip_numbers(const std::vector<Clip>& clips) {
+  std::vector<std::size_t> numbers;
+  for (std::size_t k = 0; k < clips.size(); ++k) {
+    numbers.push_back(k > 0 && clips[k - 1].file == clips[k].file ? numbers.back() + 1 : 1);
   }
-  return s;
+  return numbers;
 }
 
-}  // namespace
-
 std::vector<std::string> clip_lines(const Take& take) {
+  const std::vector<std::size_t> numbers = clip_numbers(take.clips);
   std::vector<std::string> lines;
   for (std::size_t k = 0; k < take.clips.size();) {
     const std::size_t file = take.clips[k].file;
@@ -29,8 +26,9 @@ std::vector<std::string> clip_lines(const Take& take) {
     if (end - k > 1) {
       std::string line = take.files.size() > 1 ? take.files[file] + ": " : std::string();
       for (std::size_t i = k; i < end; ++i) {
-        line += (i > k ? ", " : "") + std::to_string(i - k + 1) + " '" +
-                printable(take.clips[i].name) + "'" + (take.clips[i].read ? " (read)" : "");
+        line += (i > k ? ", " : "") + std::to_string(numbers[i]) + " '" +
+                replace_control_characters(take.clips[i].name) + "'" +
+                (take.clips[i].read ? " (read)" : "");
       }
       lines.push_back(std::move(line));
     }
@@ -40,13 +38,12 @@ std::vector<std::string> clip_lines(const Take& take) {
 }
 
 nlohmann::ordered_json clips_json(const Take& take) {
+  const std::vector<std::size_t> numbers = clip_numbers(take.clips);
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  std::size_t number = 0;
   for (std::size_t k = 0; k < take.clips.size(); ++k) {
     const Clip& c = take.clips[k];
-    number = k > 0 && take.clips[k - 1].file == c.file ? number + 1 : 1;
     list.push_back(
-        {{"file", take.files[c.file]}, {"number", number}, {"name", c.name}, {"read", c.read}});
+        {{"file", take.files[c.file]}, {"number", numbers[k]}, {"name", c.name}, {"read", c.read}});
   }
   return list;
 }

@@ -12,6 +12,10 @@
 
 namespace stillpoint {
 
+// Per clip of `clips` (a take's, in file order), its number in its file, from 1: what
+// --clip N takes.
+std::vector<std::size_t> clip_numbers(const std::vector<Clip>& clips);
+
 // One line per file with more than one clip, in file order: "1 'idle', 2 'walk' (read),
 // 3 'run'", after "FILE: " when the take has several files. Empty when no file has more than
 // one clip. Control characters of names are written as '?'.

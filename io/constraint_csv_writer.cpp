@@ -3,19 +3,10 @@
 #include <cstdio>
 #include <string>
 
+#include "io/csv_field.hpp"
+
 namespace stillpoint {
 namespace {
-
-std::string field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) {
-    return s;
-  }
-  std::string q = "\"";
-  for (char c : s) {
-    q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  }
-  return q + "\"";
-}
 
 std::string number(double v) {
   char buf[32];
@@ -39,8 +30,8 @@ void write_constraints_csv(std::ostream& out, const Take& take,
          "local_direction_x,local_direction_y,local_direction_z,max_drift,interpolated_frames\n";
   for (const Constraint& c : constraints) {
     const bool line = c.kind == ConstraintKind::line;
-    out << field(take.objects[c.object].name) << ','
-        << field(c.reference ? take.objects[*c.reference].name : "world") << ','
+    out << csv_field(take.objects[c.object].name) << ','
+        << csv_field(c.reference ? take.objects[*c.reference].name : "world") << ','
         << kind_name(c.kind) << ',' << c.start << ',' << c.end << ','
         << number(static_cast<double>(c.start) / take.fps) << ','
         << number(static_cast<double>(c.end) / take.fps) << ','

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/csv_field.hpp"
 #include "io/input_error.hpp"
 #include "io/report_summary.hpp"
 #include "kernel/ascii.hpp"
@@ -55,20 +56,6 @@ std::vector<std::string> split(const std::string& line) {
   }
   finish();
   return out;
-}
-
-// A CSV field: quoted when it holds a comma or a quote, control characters as '?'.
-std::string csv_field(const std::string& name) {
-  std::string s;
-  bool quote = false;
-  for (const char c : name) {
-    const auto u = static_cast<unsigned char>(c);
-    quote = quote || c == ',' || c == '"';
-    s += u < 0x20 || u == 0x7f ? std::string(1, '?')
-         : c == '"'            ? std::string("\"\"")
-                               : std::string(1, c);
-  }
-  return quote ? "\"" + s + "\"" : s;
 }
 
 // Per frame of `frames`, whether one of `intervals` ([start, end], inclusive, within the
@@ -259,7 +246,7 @@ ContactLabels world_contacts(const Take& take, const std::vector<Constraint>& co
 void write_contact_csv(std::ostream& out, const ContactLabels& labels) {
   std::string line = "frame";
   for (const std::string& name : labels.names) {
-    line += ',' + csv_field(name);
+    line += ',' + csv_field(replace_control_characters(name));
   }
   out << line << '\n';
   for (std::size_t f = 0; f < labels.frames; ++f) {

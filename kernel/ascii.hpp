@@ -1,5 +1,6 @@
 #pragma once
-// ASCII case folding for names and file extensions (locale-independent, so deterministic).
+// ASCII case folding for names and file extensions, and control characters in names
+// (locale-independent, so deterministic).
 
 #include <filesystem>
 #include <string>
@@ -10,6 +11,18 @@ inline std::string ascii_lower(std::string s) {
   for (char& c : s) {
     if (c >= 'A' && c <= 'Z') {
       c = static_cast<char>(c - 'A' + 'a');
+    }
+  }
+  return s;
+}
+
+// `s` with its control characters (below 0x20, and DEL) as '?', so that a name read from a
+// file stays on one line of a report; other bytes (UTF-8) are kept.
+inline std::string replace_control_characters(std::string s) {
+  for (char& c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      c = '?';
     }
   }
   return s;
