@@ -7,10 +7,27 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "kernel/constraint.hpp"
+
 namespace stillpoint::test {
+
+// A constraint of `object` against `reference` (nullopt: the world) over [start, end], its
+// geometry left at zero.
+inline Constraint constraint(std::size_t object, std::optional<std::size_t> reference,
+                             std::size_t start, std::size_t end,
+                             ConstraintKind kind = ConstraintKind::point) {
+  Constraint c;
+  c.object = object;
+  c.reference = reference;
+  c.kind = kind;
+  c.start = start;
+  c.end = end;
+  return c;
+}
 
 // The shared takes folder (../shared/data/mocap), or "" when it is absent.
 inline std::string shared_mocap_dir() {

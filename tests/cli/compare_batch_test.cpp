@@ -36,6 +36,17 @@ int run_cli(std::vector<std::string> args, std::string* out = nullptr, std::stri
   return code;
 }
 
+// The JSON values of `text`, one per line (batch's output).
+std::vector<nlohmann::json> json_lines(const std::string& text) {
+  std::istringstream lines(text);
+  std::string line;
+  std::vector<nlohmann::json> rows;
+  while (std::getline(lines, line)) {
+    rows.push_back(nlohmann::json::parse(line));
+  }
+  return rows;
+}
+
 // Writes the report's world contacts for `names` as a label CSV, shifted by `shift` frames.
 std::string labels_csv(const ContactLabels& ref, const std::vector<std::string>& names, int shift) {
   std::string csv = "frame";
@@ -216,12 +227,7 @@ TEST(Batch, KeepsEveryGoodTakeAndNamesTheBrokenOne) {
   std::ofstream(dir + "/notes.txt") << "not a take\n";
   std::string out, err;
   EXPECT_EQ(run_cli({"batch", dir, "--jobs", "2"}, &out, &err), kExitInputError);
-  std::istringstream lines(out);
-  std::string line;
-  std::vector<nlohmann::json> rows;
-  while (std::getline(lines, line)) {
-    rows.push_back(nlohmann::json::parse(line));
-  }
+  const std::vector<nlohmann::json> rows = json_lines(out);
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0]["schema"], "stillpoint/1");
   EXPECT_EQ(rows[3]["schema"], "stillpoint/1") << rows[3];
@@ -251,16 +257,6 @@ TEST(Batch, KeepsEveryGoodTakeAndNamesTheBrokenOne) {
             std::string::npos)
       << err;
   EXPECT_NE(out.find("a_good.bvh: unknown object 'Box'"), std::string::npos) << out;
-}
-
-std::vector<nlohmann::json> json_lines(const std::string& text) {
-  std::istringstream lines(text);
-  std::string line;
-  std::vector<nlohmann::json> rows;
-  while (std::getline(lines, line)) {
-    rows.push_back(nlohmann::json::parse(line));
-  }
-  return rows;
 }
 
 // With --every-clip, a file of clips gives a line per take it holds: Blender's export of

@@ -84,15 +84,7 @@ TEST(ContactLabels, WorldContactsOfADetection) {
     o.name = name;
     take.objects.push_back(o);
   }
-  const auto constraint = [](std::size_t object, std::optional<std::size_t> reference,
-                             std::size_t start, std::size_t end) {
-    Constraint c;
-    c.object = object;
-    c.reference = reference;
-    c.start = start;
-    c.end = end;
-    return c;
-  };
+  using test::constraint;
   const std::vector<Constraint> found = {constraint(1, std::nullopt, 2, 5),
                                          constraint(1, std::nullopt, 4, 7), constraint(1, 2, 0, 9),
                                          constraint(2, std::nullopt, 8, 9)};

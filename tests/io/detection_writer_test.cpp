@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "test_support.hpp"
+
 namespace stillpoint {
 namespace {
 
@@ -35,16 +37,7 @@ Take markers() {
   return take;
 }
 
-Constraint constraint(std::size_t object, std::optional<std::size_t> reference, std::size_t start,
-                      std::size_t end) {
-  Constraint c;
-  c.object = object;
-  c.reference = reference;
-  c.kind = ConstraintKind::point;
-  c.start = start;
-  c.end = end;
-  return c;
-}
+using test::constraint;
 
 // Names are bytes from the files: a label that is not UTF-8 (a corrupt C3D, a Latin-1 file
 // name) becomes U+FFFD in the JSON instead of failing the report.

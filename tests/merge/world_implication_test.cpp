@@ -10,19 +10,14 @@
 #include "merge/detect_constraints.hpp"
 #include "merge/world_implication.hpp"
 #include "synthetic/synthetic_take.hpp"
+#include "test_support.hpp"
 
 namespace stillpoint {
 namespace {
 
 Constraint make(std::size_t object, std::optional<std::size_t> reference, ConstraintKind kind,
                 std::size_t start, std::size_t end) {
-  Constraint c;
-  c.object = object;
-  c.reference = reference;
-  c.kind = kind;
-  c.start = start;
-  c.end = end;
-  return c;
+  return test::constraint(object, reference, start, end, kind);
 }
 
 TEST(WorldImplication, NeedsBothObjectsStillOverAllTheFrames) {
