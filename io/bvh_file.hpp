@@ -46,10 +46,9 @@ struct BvhFile {
 
 // Limits that keep malformed input from exhausting the stack or memory, or from overflowing
 // the poses and the predicates' arithmetic: OFFSET coordinates and position channels are at
-// most kBvhMaxCoordinate in magnitude (file units: a million kilometres in millimetres);
+// most kMaxCoordinate in magnitude (io/coordinate_limit.hpp);
 // angles may be any finite number of degrees.
 constexpr std::size_t kBvhMaxDepth = 256;
-constexpr double kBvhMaxCoordinate = 1e12;
 
 // Parses BVH text. `path` is used in error messages only. Throws InputError naming the path,
 // the line and what was expected. Accepts LF and CRLF, tabs, several ROOTs, End Sites,

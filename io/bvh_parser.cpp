@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "io/bvh_file.hpp"
+#include "io/coordinate_limit.hpp"
 #include "io/decimal.hpp"
 #include "io/file_bytes.hpp"
 #include "io/input_error.hpp"
@@ -28,9 +29,6 @@ bool is_space(char c) {
 bool is_blank(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
 }
-
-// kBvhMaxCoordinate in error messages.
-constexpr const char* kCoordinateLimit = "1e12 (file units)";
 
 class Parser {
  public:
@@ -118,15 +116,15 @@ class Parser {
     }
   }
 
-  // The next token as `what`; with `coordinate`, at most kBvhMaxCoordinate in magnitude.
+  // The next token as `what`; with `coordinate`, at most kMaxCoordinate in magnitude.
   double number(const std::string& what, bool coordinate = false) {
     const std::string_view tok = next();
     if (tok.empty()) {
       fail(line_, "unexpected end of file, expected " + what);
     }
     const double v = to_double(tok, tok_line_, what);
-    if (coordinate && !(std::abs(v) <= kBvhMaxCoordinate)) {
-      fail(tok_line_, "expected " + what + " of magnitude at most " + kCoordinateLimit +
+    if (coordinate && !(std::abs(v) <= kMaxCoordinate)) {
+      fail(tok_line_, "expected " + what + " of magnitude at most " + kMaxCoordinateText +
                           ", found " + quote_bytes(tok));
     }
     return v;
@@ -475,14 +473,14 @@ class Parser {
     return {p, static_cast<std::size_t>(e - p)};
   }
 
-  // The largest magnitude of each channel's values: kBvhMaxCoordinate for positions, the
+  // The largest magnitude of each channel's values: kMaxCoordinate for positions, the
   // largest double for angles (any finite angle is a rotation).
   static std::vector<double> channel_limits(const BvhFile& file) {
     std::vector<double> limit(file.channel_count, std::numeric_limits<double>::max());
     for (const BvhJoint& j : file.joints) {
       for (std::size_t k = 0; k < j.channels.size(); ++k) {
         if (is_position(j.channels[k])) {
-          limit[j.first_channel + k] = kBvhMaxCoordinate;
+          limit[j.first_channel + k] = kMaxCoordinate;
         }
       }
     }
@@ -576,7 +574,7 @@ class Parser {
             }
             case Defect::too_far:
               fail(line_, "expected a position of magnitude at most " +
-                              std::string(kCoordinateLimit) + " for channel " +
+                              std::string(kMaxCoordinateText) + " for channel " +
                               std::to_string(k + 1) + " of " + count + ", found " +
                               quote_bytes(tok));
             case Defect::more_values:

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "io/c3d_file.hpp"
+#include "io/coordinate_limit.hpp"
 #include "io/file_bytes.hpp"
 #include "io/input_error.hpp"
 
@@ -343,8 +344,10 @@ class Reader {
           xyz[k] = word(data, q + k * data.word) * scale;
         }
         const double residual = word(data, q + 3 * data.word);
-        if (residual < 0.0 || !std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) ||
-            !std::isfinite(xyz[2])) {
+        // Coordinates that are no number, or beyond kMaxCoordinate, are no measurement:
+        // some writers mark a lost marker so, and they would take the arithmetic out of range.
+        const auto measured = [](double x) { return std::abs(x) <= kMaxCoordinate; };
+        if (residual < 0.0 || !measured(xyz[0]) || !measured(xyz[1]) || !measured(xyz[2])) {
           xyz[0] = xyz[1] = xyz[2] = nan;
         }
       }

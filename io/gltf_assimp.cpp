@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
 
+#include "io/coordinate_limit.hpp"
 #include "io/frame_grid.hpp"
 #include "io/input_error.hpp"
 #include "kernel/slerp.hpp"
@@ -74,6 +75,48 @@ double key_blend(const Key* keys, unsigned n, std::size_t k, double t, double tp
   }
   const double t0 = seconds(keys[k].mTime, tps), t1 = seconds(keys[k + 1].mTime, tps);
   return t1 > t0 ? std::clamp((t - t0) / (t1 - t0), 0.0, 1.0) : 0.0;
+}
+
+// Keys from which poses can be computed, for node `node` of `path`: finite translations of
+// magnitude at most kMaxCoordinate (file units, as BVH's), finite rotations of nonzero length
+// (normalised when sampled) and finite scales (whether the node stays rigid is decided on its
+// poses). Throws InputError naming the node, the path and the key otherwise: a NaN in a
+// binary buffer is no JSON error and reaches the keys as Assimp read it.
+void check_keys(const aiNodeAnim& a, const std::string& path) {
+  const std::string node = quote_bytes(a.mNodeName.C_Str());
+  const auto fail = [&](const char* what, unsigned k, unsigned n, const std::string& expected) {
+    throw InputError(path, 0,
+                     "node " + node + ": " + what + " key " + std::to_string(k + 1) + " of " +
+                         std::to_string(n) + " " + expected);
+  };
+  for (unsigned k = 0; k < a.mNumPositionKeys; ++k) {
+    const aiVector3D& v = a.mPositionKeys[k].mValue;
+    for (const double x : {double{v.x}, double{v.y}, double{v.z}}) {
+      if (!std::isfinite(x)) {
+        fail("translation", k, a.mNumPositionKeys, "is not a finite number, expected finite keys");
+      }
+      if (std::abs(x) > kMaxCoordinate) {
+        fail("translation", k, a.mNumPositionKeys,
+             std::string("is beyond ") + kMaxCoordinateText + ", expected coordinates within it");
+      }
+    }
+  }
+  for (unsigned k = 0; k < a.mNumRotationKeys; ++k) {
+    const aiQuaternion& q = a.mRotationKeys[k].mValue;
+    const double c[4] = {q.w, q.x, q.y, q.z};
+    if (!std::all_of(c, c + 4, [](double x) { return std::isfinite(x); })) {
+      fail("rotation", k, a.mNumRotationKeys, "is not finite, expected a unit quaternion");
+    }
+    if (std::all_of(c, c + 4, [](double x) { return x == 0.0; })) {
+      fail("rotation", k, a.mNumRotationKeys, "is zero, expected a unit quaternion");
+    }
+  }
+  for (unsigned k = 0; k < a.mNumScalingKeys; ++k) {
+    const aiVector3D& v = a.mScalingKeys[k].mValue;
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) {
+      fail("scale", k, a.mNumScalingKeys, "is not a finite number, expected finite keys");
+    }
+  }
 }
 
 Eigen::Vector3d vec(const aiVector3D& v) {
@@ -267,6 +310,7 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
     const double tps = anim->mTicksPerSecond > 0 ? anim->mTicksPerSecond : 1.0;
     for (unsigned c = 0; c < anim->mNumChannels; ++c) {
       const aiNodeAnim* ch = anim->mChannels[c];
+      check_keys(*ch, path);
       channels[ch->mNodeName.C_Str()] = {ch, tps};
       append_key_times(ch->mPositionKeys, ch->mNumPositionKeys, tps, key_times);
       append_key_times(ch->mRotationKeys, ch->mNumRotationKeys, tps, key_times);
@@ -457,14 +501,28 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
       if (object_of[i] < 0) {
         continue;
       }
+      const std::string node = quote_bytes(nodes[i]->mName.C_Str());
+      // Checked here, not only on the keys: static transforms (an FBX node's matrix) and
+      // their products may be out of range too.
+      if (!world[i].allFinite()) {
+        throw InputError(path, 0,
+                         "node " + node + " has a transform that is not finite on frame " +
+                             std::to_string(f) + ", expected finite transforms");
+      }
+      if (world[i].topRightCorner<3, 1>().cwiseAbs().maxCoeff() > kMaxCoordinate) {
+        throw InputError(path, 0,
+                         "node " + node + " lies beyond " + kMaxCoordinateText +
+                             " of the origin on frame " + std::to_string(f) +
+                             ", expected coordinates within it");
+      }
       const Eigen::Matrix3d a3 = world[i].topLeftCorner<3, 3>();
       const double det = a3.determinant();
       const double s = std::cbrt(det);
       if (!(s > 0.0) ||
           ((a3 / s).transpose() * (a3 / s) - Eigen::Matrix3d::Identity()).norm() > 1e-3) {
-        throw InputError(path, 0,
-                         "node '" + std::string(nodes[i]->mName.C_Str()) +
-                             "' has a non-uniform or negative scale, expected rigid nodes");
+        throw InputError(
+            path, 0,
+            "node " + node + " has a zero, negative or non-uniform scale, expected rigid nodes");
       }
       Object& o = out.objects[static_cast<std::size_t>(object_of[i])];
       o.world[f].rotation = Eigen::Quaterniond(a3 / s).normalized().toRotationMatrix();
@@ -503,6 +561,13 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
         continue;
       }
       for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+        const Eigen::Vector3d x = vec(mesh->mVertices[v]);
+        if (!x.allFinite() || x.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+          throw InputError(path, 0,
+                           "mesh " + quote_bytes(mesh->mName.C_Str()) + " has vertex " +
+                               std::to_string(v + 1) + " not a finite number within " +
+                               kMaxCoordinateText + ", expected finite vertices");
+        }
         lo = lo.cwiseMin(vec(mesh->mVertices[v]));
         hi = hi.cwiseMax(vec(mesh->mVertices[v]));
       }

@@ -116,6 +116,10 @@ cli_test(bad_fbx 1 ARGS info @INPUT@ NAME take.fbx INPUT "not an FBX file\n"
 # A C3D file that is not one: one line naming the file and the byte, exit 1.
 cli_test(bad_c3d 1 ARGS detect @INPUT@ NAME take.c3d INPUT "not a C3D file\n"
          ERR "^stillpoint: error: [^\n]*take.c3d: at byte 0: expected a 512-byte header[^\n]*\n?$")
+# A NaN in a glTF buffer (tests/data/invalid, written for this test) is no JSON error: the
+# reader names the node and the key, and no report of NaN poses is written.
+cli_test(gltf_nan_key 1 ARGS detect ${PROJECT_SOURCE_DIR}/tests/data/invalid/box_nan_translation.gltf
+         ERR "^stillpoint: error: [^\n]*box_nan_translation.gltf: node 'Box': translation key 3 of 4 is not a finite number, expected finite keys\n?$")
 # glTF goes through the stillpoint-gltf helper: a broken file is still one line, exit 1.
 cli_test(bad_gltf 1 ARGS info @INPUT@ INPUT "not a glTF file\n" NAME input.glb
          ERR "^stillpoint: error: [^\n]*input.glb: cannot read as glTF[^\n]*\n?$")

@@ -128,7 +128,7 @@ TEST(BvhParser, NonNumbersNanAndInf) {
   expect_error(replace(small_bvh(), "OFFSET 0 0 0", "OFFSET 0 NaN 0"), 4, "finite number");
 }
 
-// Positions and offsets beyond kBvhMaxCoordinate would overflow the poses' arithmetic; angles
+// Positions and offsets beyond kMaxCoordinate would overflow the poses' arithmetic; angles
 // of any finite size are rotations.
 TEST(BvhParser, CoordinatesBeyondTheLimit) {
   const std::string limit = "magnitude at most 1e12 (file units)";

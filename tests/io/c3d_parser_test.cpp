@@ -55,6 +55,23 @@ TEST(C3dParser, EveryProcessorFormatAndDataType) {
   }
 }
 
+// Coordinates beyond kMaxCoordinate (io/coordinate_limit.hpp) are no measurement: the
+// marker is not seen on that frame, as with a negative residual.
+TEST(C3dParser, CoordinatesBeyondTheLimitAreNotSeen) {
+  test::C3dSpec spec = two_markers();
+  spec.scale = -1.0;  // floats
+  spec.frames[0][4] = 3e20;
+  spec.frames[1][0] = -2e12;
+  spec.frames[1][3] = 10.0;
+  spec.frames[1][4] = 1e12;  // within the limit as a float: seen
+  spec.frames[1][5] = 30.0;
+  const C3dFile f = parse_c3d(test::c3d_file(spec), "t.c3d");
+  EXPECT_TRUE(std::isnan(f.at(0, 1)[0]));
+  EXPECT_TRUE(std::isnan(f.at(1, 0)[2]));
+  EXPECT_EQ(f.at(0, 0)[0], 1.5);
+  EXPECT_EQ(f.at(1, 1)[1], 999999995904.0);  // 1e12 as a float
+}
+
 // A type-2 force plate on channels 1-6 of 7, two analog samples per frame: its vertical load
 // is the mean |Fz| of the frame's samples, offset and scale applied.
 TEST(C3dParser, ForcePlateLoadsFromTheirAnalogChannels) {

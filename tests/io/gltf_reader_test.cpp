@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -34,42 +35,52 @@ std::string base64(const std::vector<float>& values) {
   return out;
 }
 
-// An animation of translations (x, 0, 0) keyed at `times` (seconds), linearly, on `nodes`
-// (all by one sampler); unnamed when `name` is empty.
-struct KeyedTranslation {
+// An animation keyed at `times` (seconds), linearly, on `nodes` (all by one sampler), of
+// `path`: translations (x, 0, 0), scales (x, x, x) or rotations (0, 0, 0, x) (glTF's x, y,
+// z, w: x = 1 is the identity, x = 0 no rotation at all); unnamed when `name` is empty.
+struct KeyedChannel {
   std::string name;
   std::vector<int> nodes;
   std::vector<float> times;
   std::vector<float> xs;
+  std::string path = "translation";
 };
 
 // `boxes` nodes, "Box" (one) or "Box0", "Box1", ..., and `animations`, in one buffer: each
 // animation's times, then its positions.
-std::string keyed_gltf(int boxes, const std::vector<KeyedTranslation>& animations) {
+std::string keyed_gltf(int boxes, const std::vector<KeyedChannel>& animations) {
   std::vector<float> data;
   std::string views, accessors, anims;
   for (std::size_t a = 0; a < animations.size(); ++a) {
-    const KeyedTranslation& k = animations[a];
+    const KeyedChannel& k = animations[a];
     const std::size_t offset = data.size() * 4;
     const std::string count = std::to_string(k.times.size());
     data.insert(data.end(), k.times.begin(), k.times.end());
+    const bool rotation = k.path == "rotation";
     for (const float x : k.xs) {
-      data.insert(data.end(), {x, 0.0f, 0.0f});
+      if (rotation) {
+        data.insert(data.end(), {0.0f, 0.0f, 0.0f, x});
+      } else if (k.path == "scale") {
+        data.insert(data.end(), {x, x, x});
+      } else {
+        data.insert(data.end(), {x, 0.0f, 0.0f});
+      }
     }
     const std::string sep = a ? "," : "";
     views += sep + R"({"buffer":0,"byteOffset":)" + std::to_string(offset) + R"(,"byteLength":)" +
              std::to_string(k.times.size() * 4) + R"(},{"buffer":0,"byteOffset":)" +
              std::to_string(offset + k.times.size() * 4) + R"(,"byteLength":)" +
-             std::to_string(k.xs.size() * 12) + "}";
+             std::to_string(k.xs.size() * (rotation ? 16 : 12)) + "}";
     const std::string input = std::to_string(2 * a), output = std::to_string(2 * a + 1);
     accessors += sep + R"({"bufferView":)" + input + R"(,"componentType":5126,"count":)" + count +
                  R"(,"type":"SCALAR","min":[)" + std::to_string(k.times.front()) + R"(],"max":[)" +
                  std::to_string(k.times.back()) + R"(]},{"bufferView":)" + output +
-                 R"(,"componentType":5126,"count":)" + count + R"(,"type":"VEC3"})";
+                 R"(,"componentType":5126,"count":)" + count + R"(,"type":")" +
+                 (rotation ? "VEC4" : "VEC3") + R"("})";
     std::string channels;
     for (std::size_t n = 0; n < k.nodes.size(); ++n) {
       channels += std::string(n ? "," : "") + R"({"sampler":0,"target":{"node":)" +
-                  std::to_string(k.nodes[n]) + R"(,"path":"translation"}})";
+                  std::to_string(k.nodes[n]) + R"(,"path":")" + k.path + R"("}})";
     }
     anims += sep + "{" + (k.name.empty() ? std::string() : R"("name":")" + k.name + R"(",)") +
              R"("channels":[)" + channels + R"(],"samplers":[{"input":)" + input + R"(,"output":)" +
@@ -203,6 +214,47 @@ TEST(GltfReader, PosesAreBoundedByWhatTheKeysDescribe) {
               std::string::npos)
         << e.what();
   }
+}
+
+// A NaN or an infinity in a binary buffer is no JSON error: Assimp hands it on as read.
+// Keys the poses cannot be computed from are an error naming the node and the key, never
+// poses of NaN in a report.
+TEST(GltfReader, KeysThatAreNoPoseAreAnError) {
+  const std::vector<float> times = {0.0f, 1.0f / 30, 2.0f / 30, 3.0f / 30};
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  const struct {
+    const char* path;
+    float bad;
+    const char* expected;
+  } cases[] = {
+      {"translation", nan, "translation key 3 of 4 is not a finite number"},
+      {"translation", -inf, "translation key 3 of 4 is not a finite number"},
+      {"translation", 3e20f, "translation key 3 of 4 is beyond 1e12 (file units)"},
+      {"rotation", nan, "rotation key 3 of 4 is not finite, expected a unit quaternion"},
+      {"rotation", 0.0f, "rotation key 3 of 4 is zero, expected a unit quaternion"},
+      {"scale", inf, "scale key 3 of 4 is not a finite number"},
+      {"scale", 0.0f, "has a zero, negative or non-uniform scale"},
+  };
+  for (const auto& c : cases) {
+    const float good = c.path == std::string("translation") ? 0.5f : 1.0f;
+    const test::TempFile f(keyed_gltf(1, {{"", {0}, times, {good, good, c.bad, good}, c.path}}),
+                           "box.gltf");
+    try {
+      read_gltf(f.path(), 0);
+      ADD_FAILURE() << c.path << " " << c.bad << ": expected an InputError";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("node 'Box'")), std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();
+    }
+  }
+  // Rotations need not be unit: they are normalised (Blender writes them within rounding).
+  const test::TempFile half(keyed_gltf(1, {{"", {0}, times, {1.0f, 0.5f, 2.0f, 1.0f}, "rotation"}}),
+                            "box.gltf");
+  const GltfTake take = read_gltf(half.path(), 0);
+  ASSERT_EQ(take.frames, 4u);
+  EXPECT_TRUE(take.objects[0].world[2].rotation.isIdentity(1e-12));
 }
 
 TEST(GltfReader, OneKeyIsNotAnAnimation) {
