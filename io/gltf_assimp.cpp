@@ -77,11 +77,11 @@ double key_blend(const Key* keys, unsigned n, std::size_t k, double t, double tp
   return t1 > t0 ? std::clamp((t - t0) / (t1 - t0), 0.0, 1.0) : 0.0;
 }
 
-// Keys from which poses can be computed, for node `node` of `path`: finite translations of
-// magnitude at most kMaxCoordinate (file units, as BVH's), finite rotations of nonzero length
-// (normalised when sampled) and finite scales (whether the node stays rigid is decided on its
-// poses). Throws InputError naming the node, the path and the key otherwise: a NaN in a
-// binary buffer is no JSON error and reaches the keys as Assimp read it.
+// Keys from which poses can be computed, of one node of `path`: in time order, finite
+// translations of magnitude at most kMaxCoordinate (file units, as BVH's), finite rotations
+// of nonzero length (normalised when sampled) and finite scales (whether the node stays rigid
+// is decided on its poses). Throws InputError naming the node and the key otherwise: a NaN in
+// a binary buffer is no JSON error and reaches the keys as Assimp read it.
 void check_keys(const aiNodeAnim& a, const std::string& path) {
   const std::string node = quote_bytes(a.mNodeName.C_Str());
   const auto fail = [&](const char* what, unsigned k, unsigned n, const std::string& expected) {
@@ -89,6 +89,18 @@ void check_keys(const aiNodeAnim& a, const std::string& path) {
                      "node " + node + ": " + what + " key " + std::to_string(k + 1) + " of " +
                          std::to_string(n) + " " + expected);
   };
+  // Sampling searches the keys by time (key_before); non-finite times are refused with the
+  // others' (read_gltf_assimp).
+  const auto in_order = [&](const auto* keys, unsigned n, const char* what) {
+    for (unsigned k = 1; k < n; ++k) {
+      if (keys[k].mTime < keys[k - 1].mTime) {
+        fail(what, k, n, "comes before the key before it, expected keys in time order");
+      }
+    }
+  };
+  in_order(a.mPositionKeys, a.mNumPositionKeys, "translation");
+  in_order(a.mRotationKeys, a.mNumRotationKeys, "rotation");
+  in_order(a.mScalingKeys, a.mNumScalingKeys, "scale");
   for (unsigned k = 0; k < a.mNumPositionKeys; ++k) {
     const aiVector3D& v = a.mPositionKeys[k].mValue;
     for (const double x : {double{v.x}, double{v.y}, double{v.z}}) {

@@ -249,6 +249,19 @@ TEST(GltfReader, KeysThatAreNoPoseAreAnError) {
       EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();
     }
   }
+  // Keys out of time order (glTF asks for increasing times; sampling searches them by time).
+  const test::TempFile back(
+      keyed_gltf(1, {{"", {0}, {0.0f, 2.0f / 30, 1.0f / 30, 3.0f / 30}, {0, 1, 2, 3}}}),
+      "box.gltf");
+  try {
+    read_gltf(back.path(), 0);
+    ADD_FAILURE() << "keys out of order: expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("node 'Box': translation key 3 of 4 comes before the "
+                                         "key before it, expected keys in time order"),
+              std::string::npos)
+        << e.what();
+  }
   // Rotations need not be unit: they are normalised (Blender writes them within rounding).
   const test::TempFile half(keyed_gltf(1, {{"", {0}, times, {1.0f, 0.5f, 2.0f, 1.0f}, "rotation"}}),
                             "box.gltf");
