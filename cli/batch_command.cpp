@@ -38,6 +38,17 @@ std::vector<std::vector<std::string>> batch_takes(const std::vector<std::string>
       throw InputError(in, 0, "no such file or folder");
     }
   }
+  if (all.empty()) {
+    // A folder of other files, or a mistyped one: an error, not a run of nothing that
+    // succeeds. (A shard may still be left without takes: that run succeeds.)
+    std::string names;
+    for (const std::string& in : inputs) {
+      names += (names.empty() ? "" : ", ") + in;
+    }
+    throw InputError(names, 0,
+                     std::string(inputs.size() == 1 ? "holds" : "hold") + " no " + kTakeFileTypes +
+                         " files, expected at least one take");
+  }
   std::sort(all.begin(), all.end());
   all.erase(std::unique(all.begin(), all.end()), all.end());
   std::vector<std::vector<std::string>> takes;

@@ -22,9 +22,6 @@
 namespace stillpoint {
 namespace {
 
-// The extensions load_take reads, for messages.
-constexpr const char* kTakeFileTypes = ".bvh, .c3d, .fbx, .glb or .gltf";
-
 std::string describe(std::size_t frames, double frame_time) {
   std::ostringstream s;
   s << frames << " frames at " << frame_time << " s per frame";
@@ -89,6 +86,20 @@ std::vector<std::string> take_files(const std::vector<std::string>& inputs) {
           in, 0, std::string("is a folder without ") + kTakeFileTypes + " files, expected a take");
     }
     paths.insert(paths.end(), inside.begin(), inside.end());
+  }
+  // One file twice would be two copies of each object in the take (`Hips`, `Hips#2`).
+  std::map<std::string, std::string> given;  // canonical path -> as given
+  for (const std::string& path : paths) {
+    std::error_code ec;
+    const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
+    const auto [at, fresh] = given.emplace(ec ? path : canonical.string(), path);
+    if (!fresh) {
+      throw InputError(
+          path, 0,
+          at->second == path
+              ? std::string("is given twice, expected each take file once")
+              : "is the file also given as " + at->second + ", expected each take file once");
+    }
   }
   return paths;
 }

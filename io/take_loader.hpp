@@ -50,12 +50,16 @@ bool same_frame_rate(double a, double b);
 // in sorted order: ManipNet's folder per take holds the mug and the two hands.
 Take load_take(const std::vector<std::string>& paths, const LoadOptions& options = {});
 
+// The file types stillpoint reads, for messages.
+inline constexpr const char* kTakeFileTypes = ".bvh, .c3d, .fbx, .glb or .gltf";
+
 // The take files (is_take_file) in `folder`, and with `recursive` in the folders under it,
 // sorted. Throws InputError when it cannot be listed.
 std::vector<std::string> take_files_in(const std::string& folder, bool recursive);
 
 // `inputs` with each folder replaced by the take files directly in it, sorted. Throws
-// InputError for a folder that cannot be listed or holds none.
+// InputError for a folder that cannot be listed or holds none, and for a file given twice
+// (by the same or another path, or also through its folder).
 std::vector<std::string> take_files(const std::vector<std::string>& inputs);
 
 }  // namespace stillpoint

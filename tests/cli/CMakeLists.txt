@@ -106,6 +106,12 @@ cli_test(batch_help 0 ARGS batch --help OUT "Examples")
 cli_test(compare_bad_report 1 ARGS compare @INPUT@ @INPUT@ INPUT "not json\n"
          ERR "input.bvh: invalid JSON")
 cli_test(batch_missing 1 ARGS batch /nonexistent/folder ERR "/nonexistent/folder: no such file")
+# A folder of other files is an error, not a run of no takes that succeeds.
+cli_test(batch_no_takes 1 ARGS batch ${CMAKE_CURRENT_BINARY_DIR}/batch_no_takes INPUT "notes\n"
+         NAME notes.txt ERR "batch_no_takes: holds no .bvh, .c3d, .fbx, .glb or .gltf files, expected at least one take")
+# One file twice would be two copies of every object.
+cli_test(detect_file_twice 1 ARGS detect ${take} ${take}
+         ERR "cmu_131_01_start_walk_stop.bvh: is given twice, expected each take file once")
 cli_test(bad_glb 1 ARGS info @INPUT@ NAME take.glb INPUT "glTF not really\n"
          ERR "take.glb: cannot read as glTF")
 cli_test(unsupported_type 1 ARGS info @INPUT@ NAME take.obj INPUT "x\n"

@@ -80,6 +80,19 @@ TEST(TakeLoader, AFolderIsTheTakeFilesInIt) {
     EXPECT_NE(std::string(e.what()).find("empty: is a folder without .bvh"), std::string::npos)
         << e.what();
   }
+  // A file given twice, by another path or also through its folder, is refused: it would be
+  // two copies of each of its objects.
+  for (const std::vector<std::string>& twice :
+       {std::vector<std::string>{hand.path(), dir + "/inner/../hand.bvh"},
+        std::vector<std::string>{dir, hand.path()}}) {
+    try {
+      load_take(twice);
+      FAIL() << "a file given twice loaded";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("expected each take file once"), std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(TakeLoader, AnArticulatedObjectInItsOwnFileIsAPropBesideTheHands) {
