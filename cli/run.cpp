@@ -26,6 +26,7 @@
 #include "io/input_error.hpp"
 #include "io/take_loader.hpp"
 #include "io/take_summary_writer.hpp"
+#include "kernel/ascii.hpp"
 #include "kernel/parallel_for.hpp"
 #include "kernel/unit.hpp"
 #include "kernel/worker_pool.hpp"
@@ -307,7 +308,20 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e, out, err);
   } catch (const CLI::ParseError& e) {
-    app.exit(e, out, err);
+    // One line, as every other error: CLI11's message, then where the usage is told.
+    std::string command = "stillpoint";
+    for (const CLI::App* sub : app.get_subcommands()) {
+      command += " " + sub->get_name();
+    }
+    const std::string first = argc > 1 ? argv[1] : "";
+    if (app.get_subcommands().empty() && (first.empty() || first[0] != '-')) {
+      err << "stillpoint: error: "
+          << (first.empty() ? std::string("no command") : "unknown command " + quote_bytes(first))
+          << ", expected info, detect, compare or batch; see stillpoint --help\n";
+    } else {
+      err << "stillpoint: error: " << replace_control_characters(e.what()) << "; see " << command
+          << " --help\n";
+    }
     return kExitUsage;
   }
 

@@ -48,8 +48,15 @@ cli_test(clip_of_a_bvh_take 1 ARGS info --clip 1 ${take}
 cli_test(help 0 ARGS --help OUT "Usage")
 cli_test(info_help 0 ARGS info --help OUT "Examples")
 cli_test(detect_help 0 ARGS detect --help OUT "Examples")
-cli_test(no_command 2 ARGS "")
-cli_test(bad_unit 2 ARGS info --unit furlong ${take})
+# Usage errors are one line too, saying where the usage is told.
+cli_test(no_command 2 ARGS ""
+         ERR "^stillpoint: error: no command, expected info, detect, compare or batch; see stillpoint --help\n$")
+cli_test(unknown_command 2 ARGS frobnicate ${take}
+         ERR "^stillpoint: error: unknown command 'frobnicate', expected info, detect, compare or batch")
+cli_test(unknown_option 2 ARGS detect --bogus ${take}
+         ERR "^stillpoint: error: [^\n]*--bogus; see stillpoint detect --help\n$")
+cli_test(bad_unit 2 ARGS info --unit furlong ${take}
+         ERR "^stillpoint: error: --unit: furlong not in {m,dm,cm,mm,in,cmu}; see stillpoint info --help\n$")
 cli_test(zone_radius_with_trailing_text 2 ARGS detect --zone Hips=0.1x ${take}
          ERR "--zone Hips=0.1x: expected NAME=RADIUS in metres")
 cli_test(negative_threads 2 ARGS detect --threads -1 ${take}
