@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/detection_counts.hpp"
 #include "io/detection_writer.hpp"
 #include "io/html_report_writer.hpp"
 #include "io/report_summary.hpp"
@@ -72,8 +73,7 @@ std::size_t stances(const Take& t, std::size_t j) {
 void report(const std::string& out_dir, const std::string& name, const Take& take,
             const DetectionSettings& s, const Detection& d) {
   std::ofstream html(out_dir + "/" + name + ".html");
-  write_html_report(html, take, s, d.constraints,
-                    {d.pairs, d.elementary, d.prop_examined_with_holder, d.implied_through_world});
+  write_html_report(html, take, s, d.constraints, detection_counts(d));
 }
 
 std::string feet(const Take& take, const Detection& d) {

@@ -6,6 +6,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "cli/detection_counts.hpp"
 #include "io/detection_writer.hpp"
 #include "io/take_loader.hpp"
 #include "merge/detect_constraints.hpp"
@@ -34,9 +35,7 @@ const Detected& detected() {
 template <class Write>
 void write_report(benchmark::State& state, const Write& write) {
   const Detected& d = detected();
-  const DetectionCounts counts{d.detection.pairs, d.detection.elementary,
-                               d.detection.prop_examined_with_holder,
-                               d.detection.implied_through_world};
+  const DetectionCounts counts = detection_counts(d.detection);
   std::size_t bytes = 0;
   for (auto _ : state) {
     std::ostringstream out;

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/detection_counts.hpp"
 #include "cli/run.hpp"
 #include "io/clip_listing.hpp"
 #include "io/detection_writer.hpp"
@@ -100,9 +101,7 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err, bool 
         const Take take = load_take(takes[i], load);
         clips = take.clips;
         const Detection d = detect_constraints(take, o.settings, per_take);
-        write_detection_json(
-            line, take, o.settings, d.constraints,
-            {d.pairs, d.elementary, d.prop_examined_with_holder, d.implied_through_world});
+        write_detection_json(line, take, o.settings, d.constraints, detection_counts(d));
         r.found = d.constraints.size();
       } catch (const std::exception& e) {
         // One bad take never loses the others: it becomes an error line, naming the take's

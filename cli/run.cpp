@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/batch_command.hpp"
+#include "cli/detection_counts.hpp"
 #include "cli/detection_options.hpp"
 #include "io/constraint_csv_writer.hpp"
 #include "io/contact_comparison.hpp"
@@ -135,8 +136,7 @@ int run_detect(const TakeArgs& args, const DetectionSettings& settings, std::ost
   const Detection d = detect_constraints(take, settings, args.threads);
   stop_workers();  // the last parallel loop is done: the workers leave while the reports are
                    // written
-  const DetectionCounts counts{d.pairs, d.elementary, d.prop_examined_with_holder,
-                               d.implied_through_world};
+  const DetectionCounts counts = detection_counts(d);
   if (!args.html.empty()) {
     emit(args.html, out,
          [&](std::ostream& o) { write_html_report(o, take, settings, d.constraints, counts); });

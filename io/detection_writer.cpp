@@ -104,7 +104,8 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
                   {"elementary", counts.elementary},
                   {"constraints", constraints.size()},
                   {"by_kind", by_kind},
-                  {"implied_through_world", counts.implied_through_world}};
+                  {"implied_through_world", counts.implied_through_world},
+                  {"implied_along_skeleton", counts.implied_along_skeleton}};
   const ReportSummary summary = summarize(take, constraints, counts.prop_examined_with_holder);
   if (!summary.props.empty()) {
     nlohmann::ordered_json props = nlohmann::ordered_json::array();
@@ -229,6 +230,13 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
                   "implied   %zu more between objects, both still against the world (not "
                   "listed)\n",
                   counts.implied_through_world);
+    out << line;
+  }
+  if (counts.implied_along_skeleton > 0) {
+    std::snprintf(line, sizeof line,
+                  "implied   %zu more between segments, through a segment between them (not "
+                  "listed)\n",
+                  counts.implied_along_skeleton);
     out << line;
   }
   for (const FootSummary& f : s.feet) {

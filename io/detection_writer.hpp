@@ -20,6 +20,9 @@ struct DetectionCounts {
   // Constraints between objects left out as implied by both being still against the world
   // (Detection::implied_through_world).
   std::size_t implied_through_world = 0;
+  // Constraints between segments of one hierarchy left out as following from constraints
+  // against a segment between them (Detection::implied_along_skeleton).
+  std::size_t implied_along_skeleton = 0;
 };
 
 // {"schema": "stillpoint/1", "take": {...}, "parameters": {...}, "constraints": [...],

@@ -263,6 +263,10 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
     out << "<tr><th>implied</th><td>" << counts.implied_through_world
         << " more between objects, both still against the world (not listed)</td></tr>\n";
   }
+  if (counts.implied_along_skeleton > 0) {
+    out << "<tr><th>implied</th><td>" << counts.implied_along_skeleton
+        << " more between segments, through a segment between them (not listed)</td></tr>\n";
+  }
   for (const FootSummary& f : s.feet) {
     out << "<tr><th>footprints " << escape(f.foot) << "</th><td>" << f.footprints << " ("
         << f.frames << " frames)</td></tr>\n";

@@ -4,6 +4,7 @@ add_library(stillpoint_merge STATIC
   detect_constraints.cpp
   interval_fit.cpp
   reduction.cpp
+  skeleton_implication.cpp
   world_implication.cpp
   temporal_graph.cpp
 )

@@ -10,6 +10,7 @@
 #include "detect/relative_motion.hpp"
 #include "detect/zone.hpp"
 #include "kernel/parallel_for.hpp"
+#include "merge/skeleton_implication.hpp"
 #include "merge/world_implication.hpp"
 
 namespace stillpoint {
@@ -91,6 +92,12 @@ Detection detect_constraints(const Take& take, const DetectionSettings& settings
   const std::size_t found = d.constraints.size();
   d.constraints = without_implied_through_world(d.constraints, half_length, d.tolerances.drift);
   d.implied_through_world = found - d.constraints.size();
+  std::vector<SkeletonObject> skeleton(take.objects.size());
+  for (std::size_t o = 0; o < take.objects.size(); ++o) {
+    skeleton[o] = {take.objects[o].parent, take.objects[o].prop, half_length[o]};
+  }
+  d.constraints = without_implied_along_skeleton(d.constraints, skeleton, d.tolerances.drift,
+                                                 &d.implied_along_skeleton);
   return d;
 }
 

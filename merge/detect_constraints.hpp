@@ -18,6 +18,9 @@ struct Detection {
   // Constraints between two objects left out because both objects are still against the
   // world over their frames (merge/world_implication.hpp).
   std::size_t implied_through_world = 0;
+  // Constraints between two segments of one hierarchy left out because they follow from
+  // constraints against a segment between them (merge/skeleton_implication.hpp).
+  std::size_t implied_along_skeleton = 0;
   // Per object: 1 for a prop examined against some object that is no prop (either way
   // round), which could have held it.
   std::vector<char> prop_examined_with_holder;

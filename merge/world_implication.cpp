@@ -12,26 +12,25 @@ bool spans(const Constraint& outer, const Constraint& inner) {
   return outer.start <= inner.start && inner.end <= outer.end;
 }
 
-// Whether the world constraint `w` of c's object makes c's geometry, in the object's
-// coordinates, still against the world over c's frames.
-bool geometry_still(const Constraint& c, const Constraint& w, double half_length, double drift) {
-  if (w.kind == ConstraintKind::rigid) {
+}  // namespace
+
+bool geometry_still(ConstraintKind kind, const Eigen::Vector3d& p, const Eigen::Vector3d& u,
+                    ConstraintKind w_kind, const Eigen::Vector3d& wp, const Eigen::Vector3d& wu,
+                    double half_length, double drift) {
+  if (w_kind == ConstraintKind::rigid) {
     return true;
   }
-  if (c.kind == ConstraintKind::point) {
-    return w.kind == ConstraintKind::point
-               ? within_distance(c.local_point, w.local_point, drift)
-               : point_line_within(c.local_point, w.local_point, w.local_direction, drift);
+  if (kind == ConstraintKind::point) {
+    return w_kind == ConstraintKind::point ? within_distance(p, wp, drift)
+                                           : point_line_within(p, wp, wu, drift);
   }
-  if (c.kind == ConstraintKind::line && w.kind == ConstraintKind::line) {
-    const Eigen::Vector3d along = half_length * c.local_direction;
-    return point_line_within(c.local_point + along, w.local_point, w.local_direction, drift) &&
-           point_line_within(c.local_point - along, w.local_point, w.local_direction, drift);
+  if (kind == ConstraintKind::line && w_kind == ConstraintKind::line) {
+    const Eigen::Vector3d along = half_length * u;
+    return point_line_within(p + along, wp, wu, drift) &&
+           point_line_within(p - along, wp, wu, drift);
   }
-  return false;  // a rigid c needs a rigid w
+  return false;  // a rigid geometry needs a rigid w
 }
-
-}  // namespace
 
 bool implied_through_world(const Constraint& c, const std::vector<Constraint>& object_world,
                            const std::vector<Constraint>& reference_world, double half_length,
@@ -45,7 +44,8 @@ bool implied_through_world(const Constraint& c, const std::vector<Constraint>& o
   };
   const auto object_still = [&](const Constraint& w) {
     assert(!w.reference && w.object == c.object);
-    return spans(w, c) && geometry_still(c, w, half_length, drift);
+    return spans(w, c) && geometry_still(c.kind, c.local_point, c.local_direction, w.kind,
+                                         w.local_point, w.local_direction, half_length, drift);
   };
   return std::any_of(reference_world.begin(), reference_world.end(), reference_still) &&
          std::any_of(object_world.begin(), object_world.end(), object_still);

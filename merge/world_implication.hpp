@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "kernel/constraint.hpp"
 
 namespace stillpoint {
@@ -19,6 +21,16 @@ namespace stillpoint {
 bool implied_through_world(const Constraint& c, const std::vector<Constraint>& object_world,
                            const std::vector<Constraint>& reference_world, double half_length,
                            double drift);
+
+// Whether geometry of `kind` at `p` (a point; for a line with unit direction `u`), in an
+// object P's coordinates, is still against another object X over the frames of a
+// constraint `w` of P against X that spans them, `wp` and `wu` being w's geometry in P's
+// coordinates: always when w is rigid; for a point, on w's point or line, within `drift`;
+// for a line, its two points `half_length` either side of p on w's line. A rigid geometry
+// needs a rigid w.
+bool geometry_still(ConstraintKind kind, const Eigen::Vector3d& p, const Eigen::Vector3d& u,
+                    ConstraintKind w_kind, const Eigen::Vector3d& wp, const Eigen::Vector3d& wu,
+                    double half_length, double drift);
 
 // `constraints` without those implied_through_world by the constraints against the world
 // among them, in the same order. half_length: per object (Take::objects index), file units.

@@ -48,6 +48,7 @@ add_executable(stillpoint_tests
   merge/real_take_invariance_test.cpp
   merge/props_test.cpp
   merge/world_implication_test.cpp
+  merge/skeleton_implication_test.cpp
   merge/gait_events_test.cpp
 )
 target_include_directories(stillpoint_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

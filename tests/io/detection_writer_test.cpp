@@ -158,19 +158,25 @@ TEST(DetectionWriter, ReportsListTheClipsOfAFileOfSeveral) {
             std::string::npos);
 }
 
-TEST(DetectionWriter, ReportsCountTheConstraintsImpliedThroughTheWorld) {
+TEST(DetectionWriter, ReportsCountTheConstraintsImpliedThroughTheWorldAndAlongSkeletons) {
   const Take take = markers();
   const std::vector<Constraint> constraints = {constraint(1, std::nullopt, 0, 6)};
   std::ostringstream json, text, html, quiet;
-  const DetectionCounts counts{3, 0, {}, 5};
+  const DetectionCounts counts{3, 0, {}, 5, 7};
   write_detection_json(json, take, DetectionSettings{}, constraints, counts);
-  EXPECT_EQ(nlohmann::json::parse(json.str())["summary"]["implied_through_world"], 5);
+  const nlohmann::json summary = nlohmann::json::parse(json.str())["summary"];
+  EXPECT_EQ(summary["implied_through_world"], 5);
+  EXPECT_EQ(summary["implied_along_skeleton"], 7);
   write_detection_text(text, take, DetectionSettings{}, constraints, counts);
   EXPECT_NE(text.str().find("\nimplied   5 more between objects, both still against the world"),
             std::string::npos)
       << text.str();
+  EXPECT_NE(text.str().find("\nimplied   7 more between segments, through a segment between"),
+            std::string::npos)
+      << text.str();
   write_html_report(html, take, DetectionSettings{}, constraints, counts);
   EXPECT_NE(html.str().find("<th>implied</th><td>5 more"), std::string::npos);
+  EXPECT_NE(html.str().find("<th>implied</th><td>7 more between segments"), std::string::npos);
   write_detection_text(quiet, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
   EXPECT_EQ(quiet.str().find("implied"), std::string::npos);  // none: no line
 }

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "io/detection_writer.hpp"
+#include "cli/detection_counts.hpp"
 #include "io/take_loader.hpp"
 #include "merge/detect_constraints.hpp"
 #include "test_support.hpp"
@@ -17,9 +17,7 @@ std::string report(const Take& take, std::size_t threads) {
   s.references = {"all"};
   const Detection d = detect_constraints(take, s, threads);
   std::ostringstream out;
-  write_detection_json(
-      out, take, s, d.constraints,
-      {d.pairs, d.elementary, d.prop_examined_with_holder, d.implied_through_world});
+  write_detection_json(out, take, s, d.constraints, detection_counts(d));
   return out.str();
 }
 
