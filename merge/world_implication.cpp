@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <utility>
 
 #include "kernel/exact_predicates.hpp"
 
@@ -10,6 +11,18 @@ namespace {
 
 bool spans(const Constraint& outer, const Constraint& inner) {
   return outer.start <= inner.start && inner.end <= outer.end;
+}
+
+// The same constraint seen from its reference: B against A, the geometry in B's coordinates
+// as its local geometry and in A's as its reference-frame geometry.
+Constraint reversed(const Constraint& c) {
+  assert(c.reference);
+  Constraint r = c;
+  r.object = *c.reference;
+  r.reference = c.object;
+  std::swap(r.point, r.local_point);
+  std::swap(r.direction, r.local_direction);
+  return r;
 }
 
 }  // namespace
@@ -63,9 +76,17 @@ std::vector<Constraint> without_implied_through_world(const std::vector<Constrai
   }
   std::vector<Constraint> out;
   out.reserve(constraints.size());
+  // Either way round: B rigid and A's geometry still, or A rigid and B's geometry still.
+  const auto implied = [&](const Constraint& c) {
+    if (!c.reference) {
+      return false;
+    }
+    const std::size_t a = c.object, b = *c.reference;
+    return implied_through_world(c, world[a], world[b], half_length[a], drift) ||
+           implied_through_world(reversed(c), world[b], world[a], half_length[b], drift);
+  };
   for (const Constraint& c : constraints) {
-    if (!c.reference || !implied_through_world(c, world[c.object], world[*c.reference],
-                                               half_length[c.object], drift)) {
+    if (!implied(c)) {
       out.push_back(c);
     }
   }

@@ -33,7 +33,9 @@ bool geometry_still(ConstraintKind kind, const Eigen::Vector3d& p, const Eigen::
                     double half_length, double drift);
 
 // `constraints` without those implied_through_world by the constraints against the world
-// among them, in the same order. half_length: per object (Take::objects index), file units.
+// among them, either way round (B rigid and A's geometry still, or A rigid and B's geometry,
+// c's in B's coordinates, still), in the same order. half_length: per object (Take::objects index),
+// file units.
 std::vector<Constraint> without_implied_through_world(const std::vector<Constraint>& constraints,
                                                       const std::vector<double>& half_length,
                                                       double drift);

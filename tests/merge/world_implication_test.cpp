@@ -65,6 +65,24 @@ TEST(WorldImplication, APivotOrHingeNeedsTheSameGeometryAgainstTheWorld) {
                                      0.1, 0.01));
 }
 
+// Either way round: a ball (object 1) rests on the floor while a hand (object 0, its
+// reference) turns about the point where it touches the ball. The hand's pivot against the
+// ball, in the hand's coordinates (the reference's), is its pivot against the world.
+TEST(WorldImplication, EitherObjectMayBeTheOneAtRest) {
+  const std::vector<double> half_length = {0.1, 0.1};
+  Constraint ball_rests = make(1, std::nullopt, ConstraintKind::rigid, 0, 100);
+  Constraint hand_pivots = make(0, std::nullopt, ConstraintKind::point, 0, 100);
+  hand_pivots.local_point = {0.0, -0.05, 0.02};  // hand coordinates
+  Constraint c = make(1, 0, ConstraintKind::point, 10, 50);
+  c.point = {0.0, -0.05, 0.025};    // in the reference's (the hand's) coordinates
+  c.local_point = {0.3, 0.3, 0.3};  // the ball's coordinates: not compared
+  EXPECT_EQ(without_implied_through_world({ball_rests, hand_pivots, c}, half_length, 0.01).size(),
+            2u);
+  c.point.z() = 0.04;  // 2 cm from the hand's pivot
+  EXPECT_EQ(without_implied_through_world({ball_rests, hand_pivots, c}, half_length, 0.01).size(),
+            3u);
+}
+
 // A box rests, is lifted and carried by a hand, and is set down. The hand rests beside it
 // for 1.5 s, then reaches for it. Against each other the two are still during the rest
 // (frames 0-90) and the carry (frames 120-240), but only the carry is a constraint of its
