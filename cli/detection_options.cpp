@@ -55,6 +55,9 @@ void add_detection_options(CLI::App& cmd, DetectionOptions& o) {
                  "radius of a prop's zone of interest, m (default 0.1)");
   add_list_option(cmd, "--zone", o.zones,
                   "NAME=RADIUS: the zone radius of one object, m (repeatable)");
+  cmd.add_flag("--keep-implied", o.settings.keep_implied,
+               "also list the constraints between objects that follow from others (through "
+               "the world, or along a skeleton), which are otherwise left out and counted");
 }
 
 bool finish_detection_options(DetectionOptions& o, std::ostream& err) {

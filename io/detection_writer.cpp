@@ -38,6 +38,7 @@ Json parameters(const DetectionSettings& s) {
     radii[name] = r;
   }
   p["zone_radii"] = radii;
+  p["keep_implied"] = s.keep_implied;
   p["references"] = s.references.empty() ? Json::array({"world", "props"}) : Json(s.references);
   p["objects"] = s.objects.empty() ? Json::array({"all"}) : Json(s.objects);
   p["units"] = {{"speed_tolerance", "m/s"}, {"drift_tolerance", "m"}, {"creep_speed", "m/s"},
@@ -159,7 +160,7 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
   }
   out << "          references " << refs << ", objects "
       << (settings.objects.empty() ? std::string("all") : std::to_string(settings.objects.size()))
-      << "\n";
+      << (settings.keep_implied ? ", implied constraints kept" : "") << "\n";
   for (const auto& [name, r] : settings.zone_radii) {
     out << "          zone radius of " << name << ": " << r << " m\n";
   }

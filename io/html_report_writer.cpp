@@ -255,7 +255,12 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
       << "<tr><th>drift tolerance</th><td>" << num(settings.drift_tolerance) << " m</td></tr>\n"
       << "<tr><th>min duration</th><td>" << num(settings.min_duration) << " s</td></tr>\n"
       << "<tr><th>zone radius</th><td>" << num(settings.zone_radius) << " m (props "
-      << num(settings.prop_radius) << " m)</td></tr>\n</table>\n";
+      << num(settings.prop_radius) << " m)</td></tr>\n"
+      << (settings.keep_implied
+              ? "<tr><th>implied</th><td>kept: constraints that follow from others are "
+                "listed</td></tr>\n"
+              : "")
+      << "</table>\n";
   out << "<h2>Summary</h2>\n<table id=\"summary\">\n<tr><th>constraints</th><td>"
       << constraints.size() << " (" << s.rigid << " rigid, " << s.line << " line, " << s.point
       << " point) over " << counts.pairs << " pairs</td></tr>\n";

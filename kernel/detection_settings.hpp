@@ -38,6 +38,10 @@ struct DetectionSettings {
   std::vector<std::string> references;
   // Objects to examine; empty means every object.
   std::vector<std::string> objects;
+  // Also list the constraints between objects that follow from others, which the minimal
+  // set leaves out and counts: through the world (merge/world_implication.hpp) and along a
+  // skeleton (merge/skeleton_implication.hpp). Default false.
+  bool keep_implied = false;
 
   // Throws std::invalid_argument naming the first setting out of range.
   void validate() const;

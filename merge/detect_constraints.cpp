@@ -82,7 +82,8 @@ Detection detect_constraints(const Take& take, const DetectionSettings& settings
   // The minimal set across pairs: drop constraints between objects that follow from both
   // being still against the world (a foot planted beside a box at rest). Only pairs of
   // objects can hold such constraints.
-  if (std::none_of(pairs.begin(), pairs.end(), [](const ObjectPair& p) { return p.reference; })) {
+  if (settings.keep_implied ||
+      std::none_of(pairs.begin(), pairs.end(), [](const ObjectPair& p) { return p.reference; })) {
     return d;
   }
   std::vector<double> half_length(take.objects.size(), 0.0);

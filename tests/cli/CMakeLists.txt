@@ -28,6 +28,8 @@ set(header "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposit
 cli_test(info_text 0 ARGS info ${take} OUT "frames:   994")
 cli_test(info_json 0 ARGS info --format json ${take} OUT "\"frames\":994,\"file_first_frame\":0,\"fps\":120.0")
 cli_test(detect_runs 0 ARGS detect ${take} OUT "cmu")
+cli_test(detect_keep_implied 0 ARGS detect --references all --keep-implied ${take}
+         OUT "references all, objects all, implied constraints kept\n.*summary   3877 constraints")
 set(blender ${PROJECT_SOURCE_DIR}/tests/data/blender)
 cli_test(info_files_in_two_units 0 ARGS info ${blender}/cmu_131_01_ball_blender.fbx
          ${blender}/cmu_131_01_ball_blender.glb OUT "declares m, converted to cm")

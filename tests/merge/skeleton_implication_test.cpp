@@ -167,6 +167,15 @@ TEST(SkeletonImplication, ALegWithALockedKneeKeepsTheAnkleHinge) {
                           [](const Constraint& k) { return k.kind == ConstraintKind::line; }));
   EXPECT_TRUE(between(c, a).empty());
   EXPECT_EQ(d.implied_along_skeleton, ankle.size());
+  // Kept on request: the thigh-foot hinge is listed, and nothing is counted as left out.
+  settings.keep_implied = true;
+  const Detection all = detect_constraints(s.take(), settings);
+  EXPECT_EQ(all.implied_along_skeleton, 0u);
+  EXPECT_EQ(all.constraints.size(), d.constraints.size() + ankle.size());
+  EXPECT_TRUE(std::any_of(all.constraints.begin(), all.constraints.end(), [&](const Constraint& k) {
+    return k.object == c && k.reference == std::optional<std::size_t>(a) &&
+           k.kind == ConstraintKind::line;
+  }));
 }
 
 }  // namespace

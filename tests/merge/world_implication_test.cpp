@@ -124,6 +124,12 @@ TEST(WorldImplication, AHandCarryingABoxIsKeptItsRestBesideTheBoxIsNot) {
   EXPECT_GE(between[0].end, 235u);
   EXPECT_GT(between[0].start, 90u);  // not the rest before it
   EXPECT_EQ(d.implied_through_world, 1u);
+  // Kept on request: the rest is listed too, and nothing is counted as left out.
+  DetectionSettings keep;
+  keep.keep_implied = true;
+  const Detection all = detect_constraints(s.take(), keep);
+  EXPECT_EQ(all.constraints.size(), d.constraints.size() + 1);
+  EXPECT_EQ(all.implied_through_world, 0u);
 }
 
 }  // namespace
