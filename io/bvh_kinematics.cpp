@@ -73,8 +73,10 @@ RigidTransform bvh_local_transform(const BvhJoint& joint, const double* values) 
 }
 
 std::vector<Object> bvh_objects(const BvhFile& file, std::size_t file_index, std::size_t threads) {
-  // A thread per 25 000 joint-frames (posing and allocating the poses).
+  // A thread to start per 25 000 joint-frames (posing and allocating the poses), a worker
+  // already started woken per 8 000 (the bvh_parser's thresholds say why).
   constexpr std::size_t kMinJointFrames = 25000;
+  constexpr std::size_t kMinJointFramesWoken = 8000;
   const std::size_t n = file.joints.size();
   std::vector<Object> objects(n);
   for (std::size_t j = 0; j < n; ++j) {
@@ -95,7 +97,8 @@ std::vector<Object> bvh_objects(const BvhFile& file, std::size_t file_index, std
   mark_props(objects);
   // The poses' memory (96 bytes per joint-frame, most of a take's) is first touched, and
   // zeroed by the kernel, on every thread rather than serially on this one.
-  const std::size_t workers = thread_count(threads, n * file.frames, kMinJointFrames);
+  const std::size_t workers =
+      thread_count(threads, n * file.frames, kMinJointFrames, kMinJointFramesWoken);
   parallel_for(n, workers, [&](std::size_t j) { objects[j].world.resize(file.frames); });
   // Frames are independent: blocks of them in parallel, several per thread (a thread that
   // starts late takes fewer). Joints are in depth-first order, so a parent's pose is ready

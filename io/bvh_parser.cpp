@@ -385,7 +385,11 @@ class Parser {
   // regular: one frame per line, no blank lines between. Returns false for anything else, and
   // parse_values then reads it serially and reports the first error precisely.
   bool parse_values_in_parallel(BvhFile& file) {
-    constexpr std::size_t kMinBytes = std::size_t{1} << 20;  // below, threads cost more
+    // A thread to start for every 1 MiB, a worker already started (`stillpoint detect`) woken
+    // for every 128 KiB: the 500-frame walk's 0.36 MB then take 0.35 ms less with its posing
+    // (docs/benchmarks.md).
+    constexpr std::size_t kMinBytes = std::size_t{1} << 20;
+    constexpr std::size_t kMinBytesWoken = std::size_t{1} << 17;
     constexpr std::size_t kSlicesPerThread = 4;
     const char* first = p_;
     const char* last = end_;
@@ -396,7 +400,7 @@ class Parser {
       --last;
     }
     const std::size_t bytes = static_cast<std::size_t>(last - first);
-    const std::size_t threads = thread_count(threads_, bytes, kMinBytes);
+    const std::size_t threads = thread_count(threads_, bytes, kMinBytes, kMinBytesWoken);
     const std::size_t c = file.channel_count;
     if (threads < 2 || file.frames > frames_that_fit(bytes, c)) {
       return false;  // too small for threads, or cannot hold 'Frames:' (parse_values says so)

@@ -50,6 +50,15 @@ inline std::size_t thread_count(std::size_t requested, std::size_t work, std::si
   return std::min(thread_count(requested), 1 + work / per_thread);
 }
 
+// The same, when waking a worker already started (start_workers) pays from `per_woken` units
+// (per_woken <= per_thread): a loop of a command that started its workers early uses them
+// for less work than would pay for starting a thread.
+inline std::size_t thread_count(std::size_t requested, std::size_t work, std::size_t per_thread,
+                                std::size_t per_woken) {
+  const std::size_t woken = std::min(started_workers(), work / per_woken);
+  return std::min(thread_count(requested), 1 + std::max(work / per_thread, woken));
+}
+
 template <class Body>
 void parallel_for(std::size_t count, std::size_t threads, Body&& body) {
   const std::size_t n = std::min(thread_count(threads), count);

@@ -106,6 +106,8 @@ class Pool {
     }
   }
 
+  std::size_t started() const { return count_.load(std::memory_order_acquire); }
+
   // No task runs (stop_workers' contract). The stopped workers' objects are kept, never
   // destroyed: their threads may still be leaving.
   void stop() noexcept {
@@ -186,6 +188,10 @@ void start_workers(std::size_t count) {
 
 void stop_workers() {
   pool().stop();
+}
+
+std::size_t started_workers() {
+  return pool().started();
 }
 
 void run_with_workers(std::size_t helpers, const WorkerTask& task) {

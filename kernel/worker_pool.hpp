@@ -39,6 +39,9 @@ void start_workers(std::size_t count);
 // Call it when no task runs. Later tasks start new workers.
 void stop_workers();
 
+// The workers started and not stopped: those a parallel loop may wake rather than start.
+std::size_t started_workers();
+
 // Runs `task` on the calling thread and on `helpers` idle workers, and returns once all of
 // them have returned from it. Workers busy with another task (a parallel loop inside a
 // parallel loop) are not waited for: more are started instead. Fewer helpers only when the

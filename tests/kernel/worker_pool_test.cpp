@@ -7,6 +7,8 @@
 #include <thread>
 #include <vector>
 
+#include "kernel/parallel_for.hpp"
+
 namespace stillpoint {
 namespace {
 
@@ -61,6 +63,23 @@ TEST(WorkerPool, AfterStopTasksStartNewWorkers) {
   EXPECT_EQ(std::set<std::thread::id>(before.ids.begin(), before.ids.end()).size(), 3u);
   EXPECT_EQ(std::set<std::thread::id>(after.ids.begin(), after.ids.end()).size(), 3u);
   EXPECT_EQ(after.ids.size(), 3u);
+}
+
+// Workers already started are worth waking for less work than a thread is worth starting.
+TEST(WorkerPool, StartedWorkersAreWokenForLessWork) {
+  stop_workers();
+  EXPECT_EQ(started_workers(), 0u);
+  EXPECT_EQ(thread_count(4, 500, 1000, 100), 1u);  // none started: 1 + 500 / 1000
+  EXPECT_EQ(thread_count(4, 2500, 1000, 100), 3u);
+  start_workers(2);
+  EXPECT_EQ(started_workers(), 2u);
+  EXPECT_EQ(thread_count(4, 500, 1000, 100), 3u);   // the two woken
+  EXPECT_EQ(thread_count(4, 150, 1000, 100), 2u);   // one worth waking
+  EXPECT_EQ(thread_count(4, 50, 1000, 100), 1u);    // none
+  EXPECT_EQ(thread_count(4, 3500, 1000, 100), 4u);  // and one more started
+  EXPECT_EQ(thread_count(2, 3500, 1000, 100), 2u);  // never more than asked for
+  stop_workers();
+  EXPECT_EQ(started_workers(), 0u);
 }
 
 }  // namespace
