@@ -205,99 +205,117 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   app.require_subcommand(1);
   app.set_version_flag("--version", "stillpoint 0.1.0");
   app.footer("Exit codes: 0 success, 1 bad input or a failed take, 2 bad usage.");
+  // Only the command asked for is built when the first argument names one (its options, their
+  // checks and texts cost 0.1 to 0.2 ms of each run to build for all four);
+  // all of them otherwise, for the overall help and the errors.
+  const std::string_view first = argc > 1 ? argv[1] : "";
+  const bool every = first != "info" && first != "detect" && first != "compare" && first != "batch";
+  const auto wanted = [&](std::string_view command) { return every || first == command; };
 
   TakeArgs info_args;
-  CLI::App* info = app.add_subcommand("info",
-                                      "print a take's objects, hierarchy, frames, fps, "
-                                      "duration and unit");
-  add_take_args(*info, info_args);
-  info->add_option("--format", info_args.format, "text (default) or json")
-      ->check(CLI::IsMember({"text", "json"}));
-  info->footer(
-      "Examples:\n"
-      "  stillpoint info walk.bvh\n"
-      "  stillpoint info --format json --unit cm walk.bvh\n"
-      "  stillpoint info mug_object.bvh leftHand.bvh rightHand.bvh");
+  CLI::App* info = nullptr;
+  if (wanted("info")) {
+    info = app.add_subcommand("info",
+                              "print a take's objects, hierarchy, frames, fps, "
+                              "duration and unit");
+    add_take_args(*info, info_args);
+    info->add_option("--format", info_args.format, "text (default) or json")
+        ->check(CLI::IsMember({"text", "json"}));
+    info->footer(
+        "Examples:\n"
+        "  stillpoint info walk.bvh\n"
+        "  stillpoint info --format json --unit cm walk.bvh\n"
+        "  stillpoint info mug_object.bvh leftHand.bvh rightHand.bvh");
+  }
 
   TakeArgs detect_args;
   DetectionOptions detect_options;
-  CLI::App* detect = app.add_subcommand("detect", "find the geometric constraints of a take");
-  add_take_args(*detect, detect_args);
-  detect
-      ->add_option("--format", detect_args.format,
-                   "text (default), json, csv (a row per constraint) or contacts (a row per "
-                   "frame, a 0/1 column per object examined against the world: the labels "
-                   "compare reads)")
-      ->check(CLI::IsMember({"text", "json", "csv", "contacts"}));
-  detect->add_option("--html", detect_args.html,
-                     "also write a self-contained HTML report (timeline, top view) to this file");
-  add_detection_options(*detect, detect_options);
-  detect->footer(
-      "Examples:\n"
-      "  stillpoint detect walk.bvh\n"
-      "  stillpoint detect --unit cm --format json -o walk.json --html walk.html walk.bvh\n"
-      "  stillpoint detect --references world,Ball --objects RightHand,Ball dance.bvh\n"
-      "  stillpoint detect --references all --drift-tolerance 0.01 take.bvh\n"
-      "  stillpoint detect --references world --format csv trial.c3d\n"
-      "  stillpoint detect --format contacts -o contacts.csv walk.bvh");
+  CLI::App* detect = nullptr;
+  if (wanted("detect")) {
+    detect = app.add_subcommand("detect", "find the geometric constraints of a take");
+    add_take_args(*detect, detect_args);
+    detect
+        ->add_option("--format", detect_args.format,
+                     "text (default), json, csv (a row per constraint) or contacts (a row per "
+                     "frame, a 0/1 column per object examined against the world: the labels "
+                     "compare reads)")
+        ->check(CLI::IsMember({"text", "json", "csv", "contacts"}));
+    detect->add_option("--html", detect_args.html,
+                       "also write a self-contained HTML report (timeline, top view) to this file");
+    add_detection_options(*detect, detect_options);
+    detect->footer(
+        "Examples:\n"
+        "  stillpoint detect walk.bvh\n"
+        "  stillpoint detect --unit cm --format json -o walk.json --html walk.html walk.bvh\n"
+        "  stillpoint detect --references world,Ball --objects RightHand,Ball dance.bvh\n"
+        "  stillpoint detect --references all --drift-tolerance 0.01 take.bvh\n"
+        "  stillpoint detect --references world --format csv trial.c3d\n"
+        "  stillpoint detect --format contacts -o contacts.csv walk.bvh");
+  }
 
   CompareArgs compare_args;
-  CLI::App* compare = app.add_subcommand(
-      "compare", "how another detector's contacts agree with a stillpoint report");
-  compare->add_option("report", compare_args.report, "a stillpoint JSON report")->required();
-  compare->add_option("labels", compare_args.labels,
-                      "per-frame labels: CSV frame,NAME1,NAME2,... of 0/1, or a stillpoint JSON");
-  compare
-      ->add_option("--heuristic", compare_args.heuristic,
-                   "instead of labels, run a built-in heuristic on the report's take: "
-                   "lafan1, humanml3d or humor")
-      ->check(CLI::IsMember(heuristic_names()));
-  compare->add_option("--format", compare_args.format, "text (default) or json")
-      ->check(CLI::IsMember({"text", "json"}));
-  compare->add_option("-o,--output", compare_args.output, "write to this file instead of stdout");
-  compare->footer(
-      "stillpoint is the reference: a segment is in contact on a frame when a constraint\n"
-      "against the world covers it. Errors are labels minus reference, in frames and ms.\n"
-      "Examples:\n"
-      "  stillpoint detect --format json -o walk.json walk.bvh\n"
-      "  stillpoint compare walk.json contacts.csv\n"
-      "  stillpoint compare walk.json --heuristic lafan1 --format json");
+  CLI::App* compare = nullptr;
+  if (wanted("compare")) {
+    compare = app.add_subcommand("compare",
+                                 "how another detector's contacts agree with a stillpoint report");
+    compare->add_option("report", compare_args.report, "a stillpoint JSON report")->required();
+    compare->add_option("labels", compare_args.labels,
+                        "per-frame labels: CSV frame,NAME1,NAME2,... of 0/1, or a stillpoint JSON");
+    compare
+        ->add_option("--heuristic", compare_args.heuristic,
+                     "instead of labels, run a built-in heuristic on the report's take: "
+                     "lafan1, humanml3d or humor")
+        ->check(CLI::IsMember(heuristic_names()));
+    compare->add_option("--format", compare_args.format, "text (default) or json")
+        ->check(CLI::IsMember({"text", "json"}));
+    compare->add_option("-o,--output", compare_args.output, "write to this file instead of stdout");
+    compare->footer(
+        "stillpoint is the reference: a segment is in contact on a frame when a constraint\n"
+        "against the world covers it. Errors are labels minus reference, in frames and ms.\n"
+        "Examples:\n"
+        "  stillpoint detect --format json -o walk.json walk.bvh\n"
+        "  stillpoint compare walk.json contacts.csv\n"
+        "  stillpoint compare walk.json --heuristic lafan1 --format json");
+  }
 
   BatchOptions batch_options;
   DetectionOptions batch_detection;
   std::string batch_unit;
   std::string shard;
-  CLI::App* batch = app.add_subcommand(
-      "batch", "detect every take of folders or files in parallel, one JSON line per take");
-  batch
-      ->add_option(
-          "inputs", batch_options.inputs,
-          "take files and folders (searched recursively for .bvh, .c3d, .fbx, .glb, .gltf)")
-      ->required();
-  batch->add_option("-o,--output", batch_options.output, "JSON Lines output (default stdout)");
-  batch->add_option("-j,--jobs", batch_options.jobs, "parallel takes (default: all cores)")
-      ->check(whole_number);
-  batch->add_option("--shard", shard,
-                    "K/N: only the takes i with i mod N = K (K from 0), for job arrays");
   bool one_file_per_take = false;
-  batch->add_flag("--one-file-per-take", one_file_per_take,
-                  "every file a take of its own (default: a prop's BVH file joins the hand or "
-                  "body files of its folder with its frame count)");
-  add_unit_option(*batch, batch_unit);
-  add_clip_option(*batch, batch_options.clip);
-  batch->add_flag("--every-clip", batch_options.every_clip,
-                  "glTF and FBX: every clip a take of its own, one line each (the take as read, "
-                  "then with --clip N for each clip it left out)");
-  add_detection_options(*batch, batch_detection);
-  batch->footer(
-      "A prop in a BVH file of its own (a mug, a ball) is one take with the BVH files of its\n"
-      "folder that have its frame count and rate (the hands), those whose names share the\n"
-      "longest beginning with its name. A take that fails gives an error line\n"
-      "{\"file\": ..., \"error\": ...}; the others are kept, and the exit code is 1.\n"
-      "Examples:\n"
-      "  stillpoint batch mocap/ -o results.jsonl --jobs 8\n"
-      "  stillpoint batch mocap/ -o part$SLURM_ARRAY_TASK_ID.jsonl \\\n"
-      "      --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT\n");
+  CLI::App* batch = nullptr;
+  if (wanted("batch")) {
+    batch = app.add_subcommand(
+        "batch", "detect every take of folders or files in parallel, one JSON line per take");
+    batch
+        ->add_option(
+            "inputs", batch_options.inputs,
+            "take files and folders (searched recursively for .bvh, .c3d, .fbx, .glb, .gltf)")
+        ->required();
+    batch->add_option("-o,--output", batch_options.output, "JSON Lines output (default stdout)");
+    batch->add_option("-j,--jobs", batch_options.jobs, "parallel takes (default: all cores)")
+        ->check(whole_number);
+    batch->add_option("--shard", shard,
+                      "K/N: only the takes i with i mod N = K (K from 0), for job arrays");
+    batch->add_flag("--one-file-per-take", one_file_per_take,
+                    "every file a take of its own (default: a prop's BVH file joins the hand or "
+                    "body files of its folder with its frame count)");
+    add_unit_option(*batch, batch_unit);
+    add_clip_option(*batch, batch_options.clip);
+    batch->add_flag("--every-clip", batch_options.every_clip,
+                    "glTF and FBX: every clip a take of its own, one line each (the take as read, "
+                    "then with --clip N for each clip it left out)");
+    add_detection_options(*batch, batch_detection);
+    batch->footer(
+        "A prop in a BVH file of its own (a mug, a ball) is one take with the BVH files of its\n"
+        "folder that have its frame count and rate (the hands), those whose names share the\n"
+        "longest beginning with its name. A take that fails gives an error line\n"
+        "{\"file\": ..., \"error\": ...}; the others are kept, and the exit code is 1.\n"
+        "Examples:\n"
+        "  stillpoint batch mocap/ -o results.jsonl --jobs 8\n"
+        "  stillpoint batch mocap/ -o part$SLURM_ARRAY_TASK_ID.jsonl \\\n"
+        "      --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT\n");
+  }
 
   try {
     app.parse(argc, argv);
@@ -326,23 +344,23 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   }
 
   try {
-    if (*info) {
+    if (info != nullptr && *info) {
       return run_info(info_args, out);
     }
-    if (*detect) {
+    if (detect != nullptr && *detect) {
       if (!finish_detection_options(detect_options, err)) {
         return kExitUsage;
       }
       return run_detect(detect_args, detect_options.settings, out);
     }
-    if (*compare) {
+    if (compare != nullptr && *compare) {
       if (compare_args.labels.empty() == compare_args.heuristic.empty()) {
         err << "stillpoint: error: compare takes LABELS or --heuristic, one of them\n";
         return kExitUsage;
       }
       return run_compare(compare_args, out);
     }
-    if (*batch) {
+    if (batch != nullptr && *batch) {
       if (!finish_detection_options(batch_detection, err)) {
         return kExitUsage;
       }
