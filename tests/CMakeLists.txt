@@ -75,3 +75,14 @@ endfunction()
 fuzz_replay(take_reader_fuzzer stillpoint_cli "take_*")
 fuzz_replay(compare_fuzzer stillpoint_cli "compare_*")
 fuzz_replay(detection_fuzzer stillpoint_merge "detection_*")
+
+# glTF goes through Assimp in a helper process, out of the replays' and libFuzzer's reach:
+# structured mutations of a small take through the whole program, the same 60 every run
+# (tests/fuzz/mutate_gltf.py; more by hand with other seeds). Seed 7's include a NaN key
+# that the program before 2026-12-14's checks read without an error.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME fuzz.gltf_mutations
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/mutate_gltf.py
+                   $<TARGET_FILE:stillpoint> 7 60 ${CMAKE_CURRENT_BINARY_DIR}/gltf_mutations)
+endif()
