@@ -2,11 +2,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <iterator>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -208,8 +210,10 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   // Only the command asked for is built when the first argument names one (its options, their
   // checks and texts cost 0.1 to 0.2 ms of each run to build for all four);
   // all of them otherwise, for the overall help and the errors.
+  constexpr std::string_view kCommands[] = {"info", "detect", "compare", "batch"};
   const std::string_view first = argc > 1 ? argv[1] : "";
-  const bool every = first != "info" && first != "detect" && first != "compare" && first != "batch";
+  const bool every =
+      std::find(std::begin(kCommands), std::end(kCommands), first) == std::end(kCommands);
   const auto wanted = [&](std::string_view command) { return every || first == command; };
 
   TakeArgs info_args;
@@ -331,7 +335,6 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     for (const CLI::App* sub : app.get_subcommands()) {
       command += " " + sub->get_name();
     }
-    const std::string first = argc > 1 ? argv[1] : "";
     if (app.get_subcommands().empty() && (first.empty() || first[0] != '-')) {
       err << "stillpoint: error: "
           << (first.empty() ? std::string("no command") : "unknown command " + quote_bytes(first))

@@ -386,8 +386,8 @@ class Parser {
   // parse_values then reads it serially and reports the first error precisely.
   bool parse_values_in_parallel(BvhFile& file) {
     // A thread to start for every 1 MiB, a worker already started (`stillpoint detect`) woken
-    // for every 128 KiB: the 500-frame walk's 0.36 MB then take 0.35 ms less with its posing
-    // (docs/benchmarks.md).
+    // for every 128 KiB: with its posing, the 500-frame walk's 0.36 MB then take 0.2 to 0.4 ms
+    // less (interleaved runs, docs/benchmarks.md).
     constexpr std::size_t kMinBytes = std::size_t{1} << 20;
     constexpr std::size_t kMinBytesWoken = std::size_t{1} << 17;
     constexpr std::size_t kSlicesPerThread = 4;

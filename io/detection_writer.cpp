@@ -122,6 +122,19 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
   out << json_text(j) << '\n';
 }
 
+std::vector<std::pair<std::size_t, const char*>> implied_counts(const DetectionCounts& counts) {
+  std::vector<std::pair<std::size_t, const char*>> out;
+  if (counts.implied_through_world > 0) {
+    out.emplace_back(counts.implied_through_world,
+                     "more between objects, both still against the world");
+  }
+  if (counts.implied_along_skeleton > 0) {
+    out.emplace_back(counts.implied_along_skeleton,
+                     "more between segments, through a segment between them");
+  }
+  return out;
+}
+
 void write_detection_text(std::ostream& out, const Take& take, const DetectionSettings& settings,
                           const std::vector<Constraint>& constraints,
                           const DetectionCounts& counts) {
@@ -226,19 +239,8 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
                 "elementary\n",
                 constraints.size(), s.rigid, s.line, s.point, counts.pairs, counts.elementary);
   out << line;
-  if (counts.implied_through_world > 0) {
-    std::snprintf(line, sizeof line,
-                  "implied   %zu more between objects, both still against the world (not "
-                  "listed)\n",
-                  counts.implied_through_world);
-    out << line;
-  }
-  if (counts.implied_along_skeleton > 0) {
-    std::snprintf(line, sizeof line,
-                  "implied   %zu more between segments, through a segment between them (not "
-                  "listed)\n",
-                  counts.implied_along_skeleton);
-    out << line;
+  for (const auto& [count, what] : implied_counts(counts)) {
+    out << "implied   " << count << ' ' << what << " (not listed)\n";
   }
   for (const FootSummary& f : s.feet) {
     std::snprintf(line, sizeof line, "footprints %-24s %3zu (%zu frames, %.1f %% of the take)\n",

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <ostream>
+#include <utility>
 #include <vector>
 
 #include "kernel/constraint.hpp"
@@ -24,6 +25,10 @@ struct DetectionCounts {
   // against a segment between them (Detection::implied_along_skeleton).
   std::size_t implied_along_skeleton = 0;
 };
+
+// What the reports say of the constraints left out as implied, one entry per nonzero count:
+// the count and the phrase after it ("more between objects, both still against the world").
+std::vector<std::pair<std::size_t, const char*>> implied_counts(const DetectionCounts& counts);
 
 // {"schema": "stillpoint/1", "take": {...}, "parameters": {...}, "constraints": [...],
 //  "summary": {...}} on one line, then a newline. Geometry is in file units, tolerances in SI.

@@ -580,8 +580,8 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
                                std::to_string(v + 1) + " not a finite number within " +
                                kMaxCoordinateText + ", expected finite vertices");
         }
-        lo = lo.cwiseMin(vec(mesh->mVertices[v]));
-        hi = hi.cwiseMax(vec(mesh->mVertices[v]));
+        lo = lo.cwiseMin(x);
+        hi = hi.cwiseMax(x);
       }
     }
     if (std::isfinite(lo.x())) {

@@ -264,13 +264,8 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
   out << "<h2>Summary</h2>\n<table id=\"summary\">\n<tr><th>constraints</th><td>"
       << constraints.size() << " (" << s.rigid << " rigid, " << s.line << " line, " << s.point
       << " point) over " << counts.pairs << " pairs</td></tr>\n";
-  if (counts.implied_through_world > 0) {
-    out << "<tr><th>implied</th><td>" << counts.implied_through_world
-        << " more between objects, both still against the world (not listed)</td></tr>\n";
-  }
-  if (counts.implied_along_skeleton > 0) {
-    out << "<tr><th>implied</th><td>" << counts.implied_along_skeleton
-        << " more between segments, through a segment between them (not listed)</td></tr>\n";
+  for (const auto& [count, what] : implied_counts(counts)) {
+    out << "<tr><th>implied</th><td>" << count << ' ' << what << " (not listed)</td></tr>\n";
   }
   for (const FootSummary& f : s.feet) {
     out << "<tr><th>footprints " << escape(f.foot) << "</th><td>" << f.footprints << " ("

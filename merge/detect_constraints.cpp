@@ -97,8 +97,9 @@ Detection detect_constraints(const Take& take, const DetectionSettings& settings
   for (std::size_t o = 0; o < take.objects.size(); ++o) {
     skeleton[o] = {take.objects[o].parent, take.objects[o].prop, half_length[o]};
   }
-  d.constraints = without_implied_along_skeleton(d.constraints, skeleton, d.tolerances.drift,
-                                                 &d.implied_along_skeleton);
+  const std::size_t not_through_world = d.constraints.size();
+  d.constraints = without_implied_along_skeleton(d.constraints, skeleton, d.tolerances.drift);
+  d.implied_along_skeleton = not_through_world - d.constraints.size();
   return d;
 }
 

@@ -57,7 +57,7 @@ std::optional<std::size_t> hierarchy_distance(const std::vector<SkeletonObject>&
 
 std::vector<Constraint> without_implied_along_skeleton(const std::vector<Constraint>& constraints,
                                                        const std::vector<SkeletonObject>& objects,
-                                                       double drift, std::size_t* left_out) {
+                                                       double drift) {
   // The constraints of each unordered pair of objects, by index into `constraints`.
   std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> by_pair;
   // Per object, the other objects it has constraints with.
@@ -133,9 +133,6 @@ std::vector<Constraint> without_implied_along_skeleton(const std::vector<Constra
     if (!implied(c)) {
       out.push_back(c);
     }
-  }
-  if (left_out) {
-    *left_out = constraints.size() - out.size();
   }
   return out;
 }

@@ -34,10 +34,9 @@ std::optional<std::size_t> hierarchy_distance(const std::vector<SkeletonObject>&
 // holds, by composition, within the drift tolerance for each constraint it is composed of:
 // the constraints it follows from may be left out themselves, through pairs nearer still,
 // down to pairs one joint apart, which are always kept. Constraints against the world are
-// never left out here. In the same order; `left_out`, when given, is set to the count.
+// never left out here. In the same order.
 std::vector<Constraint> without_implied_along_skeleton(const std::vector<Constraint>& constraints,
                                                        const std::vector<SkeletonObject>& objects,
-                                                       double drift,
-                                                       std::size_t* left_out = nullptr);
+                                                       double drift);
 
 }  // namespace stillpoint

@@ -59,11 +59,10 @@ std::vector<Constraint> locked_knee(const Eigen::Vector3d& foot_axis) {
 }
 
 TEST(SkeletonImplication, AConstraintThroughALockedJointIsLeftOut) {
-  std::size_t left_out = 0;
-  const std::vector<Constraint> kept =
-      without_implied_along_skeleton(locked_knee({1.0, 0.0, 0.0}), leg(), 0.01, &left_out);
+  const std::vector<Constraint> all = locked_knee({1.0, 0.0, 0.0});
+  const std::vector<Constraint> kept = without_implied_along_skeleton(all, leg(), 0.01);
   ASSERT_EQ(kept.size(), 2u);
-  EXPECT_EQ(left_out, 1u);
+  EXPECT_EQ(all.size() - kept.size(), 1u);
   EXPECT_EQ(kept[0].object, 1u);  // the knee and the ankle, in their order
   EXPECT_EQ(kept[1].object, 2u);
   EXPECT_EQ(kept[1].reference, 1u);
@@ -109,9 +108,8 @@ TEST(SkeletonImplication, PairsOneJointApartAndTheWorldAreKept) {
       constraint(1, 0, 0, 100, kRigid), constraint(2, 1, 0, 100, kRigid),
       constraint(2, 0, 0, 100, kRigid), constraint(0, std::nullopt, 0, 100, kRigid),
       constraint(1, std::nullopt, 0, 100, kRigid)};
-  std::size_t left_out = 0;
-  const std::vector<Constraint> kept = without_implied_along_skeleton(all, leg(), 0.01, &left_out);
-  EXPECT_EQ(left_out, 1u);  // the foot against the thigh, through the shank
+  const std::vector<Constraint> kept = without_implied_along_skeleton(all, leg(), 0.01);
+  EXPECT_EQ(all.size() - kept.size(), 1u);  // the foot against the thigh, through the shank
   ASSERT_EQ(kept.size(), 4u);
   EXPECT_TRUE(std::none_of(kept.begin(), kept.end(), [](const Constraint& c) {
     return c.object == 2 && c.reference == std::optional<std::size_t>(0);
