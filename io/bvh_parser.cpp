@@ -604,10 +604,22 @@ class Parser {
   std::size_t frames_line_ = 0;
 };
 
+// Classic Mac OS line ends (CR alone, as some old exporters write) read as LF: the parser
+// counts lines by LF, and a CR is blank space to it. `storage` holds the converted text.
+std::string_view with_lf_line_ends(std::string_view text, std::string& storage) {
+  if (text.find('\n') != std::string_view::npos || text.find('\r') == std::string_view::npos) {
+    return text;
+  }
+  storage.assign(text);
+  std::replace(storage.begin(), storage.end(), '\r', '\n');
+  return storage;
+}
+
 }  // namespace
 
 BvhFile parse_bvh(std::string_view text, const std::string& path, std::size_t threads) {
-  return Parser(text, path, threads).parse();
+  std::string storage;
+  return Parser(with_lf_line_ends(text, storage), path, threads).parse();
 }
 
 BvhFile read_bvh(const std::string& path, std::size_t threads) {
@@ -630,7 +642,8 @@ BvhFile read_bvh_header(const std::string& path) {
       text.resize(eol + 1);
     }
   }
-  return Parser(text, path, 1).parse(false);
+  std::string storage;
+  return Parser(with_lf_line_ends(text, storage), path, 1).parse(false);
 }
 
 }  // namespace stillpoint

@@ -1,5 +1,6 @@
 #include "io/bvh_file.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -71,6 +72,21 @@ TEST(BvhParser, AcceptsCrlfTabsAndSignedNumbers) {
   EXPECT_EQ(f.frames, 2u);
   EXPECT_EQ(f.frame(1)[0], 1.0);
   EXPECT_EQ(f.frame(1)[2], -5.0);
+}
+
+TEST(BvhParser, AcceptsClassicMacLineEnds) {
+  std::string text = small_bvh();
+  std::replace(text.begin(), text.end(), '\n', '\r');
+  const BvhFile lf = parse_bvh(small_bvh(), "lf.bvh");
+  const BvhFile cr = parse_bvh(text, "cr.bvh");
+  EXPECT_EQ(cr.frames, lf.frames);
+  EXPECT_EQ(cr.values, lf.values);
+  ASSERT_EQ(cr.joints.size(), lf.joints.size());
+  EXPECT_EQ(cr.joints.back().name, lf.joints.back().name);
+  // Errors name the line as in the LF file.
+  std::string bad = replace(small_bvh(), "Frame Time: 0.0333333", "Frame Time:x");
+  std::replace(bad.begin(), bad.end(), '\n', '\r');
+  expect_error(bad, 18, "expected a frame time in seconds, found 'x'");
 }
 
 TEST(BvhParser, AcceptsNumbersGluedToFramesAndTime) {
