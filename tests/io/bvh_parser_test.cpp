@@ -347,6 +347,13 @@ TEST(BvhHeader, ReadsTheHierarchyAndFrameCountWithoutTheMotion) {
   EXPECT_EQ(many.joints.size(), roots);
   const test::TempFile broken("HIERARCHY\nROOT A\n{\n");
   EXPECT_THROW(read_bvh_header(broken.path()), InputError);
+  // Classic Mac OS line ends: the first 64 KiB hold no LF, and the whole file is read.
+  std::string cr = text;
+  std::replace(cr.begin(), cr.end(), '\n', '\r');
+  const test::TempFile cr_file(cr);
+  const BvhFile cr_header = read_bvh_header(cr_file.path());
+  EXPECT_EQ(cr_header.frames, 100001u);
+  EXPECT_EQ(cr_header.joints.size(), 2u);
 }
 
 }  // namespace
