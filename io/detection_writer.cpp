@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/clip_listing.hpp"
+#include "io/file_cut_note.hpp"
 #include "io/json_text.hpp"
 #include "io/report_summary.hpp"
 #include "io/text_format.hpp"
@@ -54,15 +55,19 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
                           const DetectionCounts& counts) {
   Json j;
   j["schema"] = "stillpoint/1";
-  j["take"] = {{"files", take.files},
-               {"frames", take.frames},
-               {"file_first_frame", take.file_first_frame},
-               {"fps", take.fps},
-               {"frame_time", take.frame_time},
-               {"unit", std::string(unit_name(take.unit))},
-               {"metres_per_unit", take.metres_per_unit},
-               {"unit_guessed", take.unit_guessed},
-               {"unit_reason", take.unit_reason}};
+  Json& t = j["take"];
+  t["files"] = take.files;
+  t["frames"] = take.frames;
+  if (take.files_cut()) {
+    t["file_frames"] = take.file_frames;  // files cut to the take's common first frames
+  }
+  t["file_first_frame"] = take.file_first_frame;
+  t["fps"] = take.fps;
+  t["frame_time"] = take.frame_time;
+  t["unit"] = std::string(unit_name(take.unit));
+  t["metres_per_unit"] = take.metres_per_unit;
+  t["unit_guessed"] = take.unit_guessed;
+  t["unit_reason"] = take.unit_reason;
   if (!take.clip.empty()) {
     j["take"]["clip"] = take.clip;  // as asked for, so that the take can be read again
   }
@@ -141,7 +146,7 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
   char line[512];
   out << "stillpoint detect\n";
   for (std::size_t i = 0; i < take.files.size(); ++i) {
-    out << (i ? "          " : "take      ") << take.files[i] << '\n';
+    out << (i ? "          " : "take      ") << take.files[i] << file_cut_note(take, i) << '\n';
   }
   std::snprintf(line, sizeof line, "frames    %zu at %g fps (%.3f s)", take.frames, take.fps,
                 take.duration());

@@ -1,5 +1,6 @@
 #include "io/html_report_writer.hpp"
 #include "io/clip_listing.hpp"
+#include "io/file_cut_note.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -247,6 +248,12 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
       << "<tr><th>unit</th><td>" << unit_name(take.unit) << " (" << num(take.metres_per_unit)
       << " m per unit; " << (take.unit_guessed ? "guessed: " : "") << escape(take.unit_reason)
       << ")</td></tr>\n";
+  for (std::size_t f = 0; f < take.files.size(); ++f) {
+    const std::string note = file_cut_note(take, f);
+    if (!note.empty()) {
+      out << "<tr><th>cut</th><td>" << escape(take.files[f] + note) << "</td></tr>\n";
+    }
+  }
   for (const std::string& line : clip_lines(take)) {
     out << "<tr><th>clips</th><td>" << escape(line) << "</td></tr>\n";
   }

@@ -80,7 +80,7 @@ std::vector<std::vector<std::string>> group_take_files(const std::vector<std::st
     std::size_t best = 0;
     for (std::size_t k = 0; k < paths.size(); ++k) {
       const FileHeader& h = headers[k];
-      if (!h.bvh || h.prop || h.folder != prop.folder || h.frames != prop.frames ||
+      if (!h.bvh || h.prop || h.folder != prop.folder || !same_take_length(h.frames, prop.frames) ||
           !same_frame_rate(h.frame_time, prop.frame_time)) {
         continue;
       }

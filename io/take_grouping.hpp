@@ -11,12 +11,13 @@ namespace stillpoint {
 // `paths` grouped into takes, each group in the order of `paths`, the groups in the order of
 // their first file. A prop file is a BVH file every ROOT of which has at most kMaxPropParts
 // joints (take.hpp: a mug, a ball, a box and its lid). It joins the BVH files of its folder
-// that are not prop files and have its frame count and frame rate (same_frame_rate) and,
-// among those, the ones whose file names share the longest beginning with its own:
-// "mug1_object.bvh" goes with "mug1_leftHand.bvh" and "mug1_rightHand.bvh", not with
-// "mug2_leftHand.bvh" of the same length; in a folder per take ("mug1.bvh", "leftHand.bvh")
-// with all of them. Props joined to the same files are one take. Every other file is a take
-// of its own, as are files whose header cannot be read (loading them reports why).
+// that are not prop files, have its frame rate (same_frame_rate) and a frame count one take
+// may have beside its own (same_take_length: equal, or within 1 %), and, among those, share
+// the longest beginning of their file names with its own: "mug1_object.bvh" goes with
+// "mug1_leftHand.bvh" and "mug1_rightHand.bvh", not with "mug2_leftHand.bvh" of the same
+// length; in a folder per take ("mug1.bvh", "leftHand.bvh") with all of them. Props joined to the
+// same files are one take. Every other file is a take of its own, as are files whose header cannot
+// be read (loading them reports why).
 std::vector<std::vector<std::string>> group_take_files(const std::vector<std::string>& paths);
 
 }  // namespace stillpoint

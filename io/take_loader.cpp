@@ -45,6 +45,12 @@ bool same_frame_rate(double a, double b) {
   return fps_from_frame_time(a) == fps_from_frame_time(b) || std::abs(a - b) <= 1e-6 * a;
 }
 
+bool same_take_length(std::size_t a, std::size_t b) {
+  const std::size_t lo = std::min(a, b);
+  const std::size_t hi = std::max(a, b);
+  return lo == hi || (lo > 0 && (hi - lo) * 100 <= hi * kTakeLengthSlackPercent);
+}
+
 namespace {
 
 template <class Iterator>
@@ -127,6 +133,7 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
       declared = DeclaredUnit{unit, std::move(reason)};
     }
   };
+  std::size_t longest = 0;  // the longest file's frames; take.frames is the shortest's
   for (std::size_t f = 0; f < paths.size(); ++f) {
     const std::string& path = paths[f];
     const std::string ext = lower_extension(path);
@@ -206,16 +213,41 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
     if (f == 0) {
       take.frames = frames;
       take.frame_time = frame_time;
-    } else if (frames != take.frames || !same_frame_rate(frame_time, take.frame_time)) {
+    } else if (!same_take_length(std::min(take.frames, frames), std::max(longest, frames)) ||
+               !same_frame_rate(frame_time, take.frame_time)) {
+      // The frame counts that keep every file within the slack of the others.
+      const std::size_t fewest = longest - longest * kTakeLengthSlackPercent / 100;
+      const std::size_t most = take.frames * 100 / (100 - kTakeLengthSlackPercent);
       throw InputError(path, 0,
                        "has " + describe(frames, frame_time) + ", expected " +
-                           describe(take.frames, take.frame_time) + " like " + paths[0] +
-                           ": the files of one take share frame count and frame time" +
+                           (fewest == most ? std::string() : std::to_string(fewest) + " to ") +
+                           describe(most, take.frame_time) + " like " +
+                           (f == 1 ? paths[0] : "the take's other files") +
+                           ": the files of one take share frame time, and frame count to within " +
+                           std::to_string(kTakeLengthSlackPercent) + " %" +
                            (paths.size() != inputs.size() || paths[0] != inputs[0]
                                 ? std::string(" (a folder of several takes: stillpoint batch)")
                                 : std::string()));
     }
     take.files.push_back(path);
+    take.file_frames.push_back(frames);
+    take.frames = std::min(take.frames, frames);
+    longest = std::max(longest, frames);
+  }
+  // The common first frames (same_take_length).
+  for (std::size_t f = 0; f < per_file.size(); ++f) {
+    if (take.file_frames[f] == take.frames) {
+      continue;
+    }
+    for (Object& o : per_file[f]) {
+      o.world.resize(std::min(o.world.size(), take.frames));
+      o.filled.resize(std::min(o.filled.size(), take.frames));
+    }
+    for (ForcePlate& p : take.force_plates) {
+      if (p.file == f) {
+        p.load.resize(std::min(p.load.size(), take.frames));
+      }
+    }
   }
   if (!options.clip.empty() && take.clips.empty()) {
     throw InputError(paths[0], 0,

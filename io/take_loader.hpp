@@ -31,6 +31,14 @@ bool is_take_file(const std::string& path);
 // a relative 1e-6 (other rates, 29.97 fps say).
 bool same_frame_rate(double a, double b);
 
+// Whether files of `a` and `b` frames can be one take's: the same count, or the shorter
+// missing at most kTakeLengthSlackPercent % of the longer's frames (exporters end the files
+// of one take a frame or a few apart: an inclusive or an exclusive last frame, a prop
+// exported on its own). One frame apart from 100 frames on; a file of no frames only beside
+// others of none.
+constexpr std::size_t kTakeLengthSlackPercent = 1;
+bool same_take_length(std::size_t a, std::size_t b);
+
 // Reads every file (BVH: *.bvh; C3D: *.c3d; glTF: *.glb, *.gltf; FBX: *.fbx) and joins them
 // into one take. Its unit: options.unit when given (for every file); else the first that its
 // C3D, glTF (metres) and FBX (UnitScaleFactor) files declare, the positions and zones of the
@@ -39,10 +47,13 @@ bool same_frame_rate(double a, double b);
 // small in it (then they are in the unit guess_unit finds; a BVH file with only props is
 // taken to be in the declared unit); else guessed from the skeleton (BVH).
 // Its up axis: the first that a C3D or FBX file declares. All files must have the same
-// frame count and frame rate (frame times that snap to the same whole rate, or differ by at
-// most a relative 1e-6); otherwise InputError names the file that differs. Objects keep file
-// order. A name used in more than one file is prefixed, in every file that uses it, with the
-// file's stem and a colon ("leftHand:WRIST"); a name repeated inside one file gets "#2",
+// frame rate (frame times that snap to the same whole rate, or differ by at most a relative
+// 1e-6) and frame counts that are one take's (same_take_length, between the shortest and
+// the longest); otherwise InputError names the file that differs. The take is then the
+// files' common first frames: the longer files are cut (Take::file_frames says by how much).
+// Objects keep file order. A name used in more than one file is prefixed, in every file that uses
+// it, with the file's stem and a colon ("leftHand:WRIST"); a name repeated inside one file gets
+// "#2",
 // "#3"... Props are marked over the whole take (mark_props): an articulated object in a file
 // of its own (a laptop's base and screen) is a prop beside the hands or the body of the other
 // files. Throws InputError for unreadable or malformed files.

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/clip_listing.hpp"
+#include "io/file_cut_note.hpp"
 #include "io/json_text.hpp"
 
 namespace stillpoint {
@@ -33,7 +34,7 @@ void write_take_summary_text(std::ostream& out, const Take& take) {
   const auto flags = out.flags();
   out << "take:     ";
   for (std::size_t i = 0; i < take.files.size(); ++i) {
-    out << (i ? ", " : "") << take.files[i];
+    out << (i ? ", " : "") << take.files[i] << file_cut_note(take, i);
   }
   out << '\n' << "frames:   " << take.frames;
   if (take.file_first_frame != 0) {
@@ -76,6 +77,9 @@ void write_take_summary_json(std::ostream& out, const Take& take) {
   nlohmann::ordered_json j;
   j["files"] = take.files;
   j["frames"] = take.frames;
+  if (take.files_cut()) {
+    j["file_frames"] = take.file_frames;
+  }
   j["file_first_frame"] = take.file_first_frame;
   j["fps"] = take.fps;
   j["frame_time"] = take.frame_time;

@@ -79,6 +79,9 @@ struct Clip {
 struct Take {
   std::vector<std::string> files;  // as given, in order
   std::size_t frames = 0;
+  // Each file's own frame count, in the order of `files`: more than `frames` for a file cut
+  // to the take's common first frames (load_take: files a frame or a few apart).
+  std::vector<std::size_t> file_frames;
   // The files' own number of frame 0: a C3D file's first frame (its header; frames are
   // numbered from there, often 1); 0 for BVH and glTF. Frames are 0-based everywhere else.
   std::size_t file_first_frame = 0;
@@ -99,6 +102,15 @@ struct Take {
   std::string clip;
 
   double duration() const { return frames > 1 ? static_cast<double>(frames - 1) / fps : 0.0; }
+  // Whether a file was cut to the take's frames (file_frames).
+  bool files_cut() const {
+    for (const std::size_t n : file_frames) {
+      if (n != frames) {
+        return true;
+      }
+    }
+    return false;
+  }
 };
 
 // 1 / frame_time, snapped to the nearest integer when within a relative 1e-4 of it, so that

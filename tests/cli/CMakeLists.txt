@@ -86,7 +86,7 @@ cli_test(unbalanced 1 ARGS info @INPUT@ INPUT "HIERARCHY\nROOT A\n{\n OFFSET 0 0
          ERR "input.bvh:5: unbalanced braces")
 cli_test(clock_mismatch 1 ARGS info ${take} @INPUT@
          INPUT "${header}Frames: 1\nFrame Time: 0.01\n1 2 3\n"
-         ERR "input.bvh: has 1 frames at 0.01 s per frame, expected 994 frames")
+         ERR "input.bvh: has 1 frames at 0.01 s per frame, expected 985 to 1004 frames at 0.0083333 s per frame")
 
 cli_test(detect_json 0 ARGS detect --format json ${take}
          OUT "^\\{\"schema\":\"stillpoint/1\",\"take\":\\{\"files\".*\"constraints\":\\[\\{\"object\":\"[A-Za-z]+\",\"reference\":\"world\",\"kind\":\"(rigid|line|point)\",\"start\":[0-9]+,\"end\":[0-9]+")

@@ -53,6 +53,30 @@ TEST(DetectionWriter, JsonOfNamesThatAreNotUtf8) {
   EXPECT_EQ(j["take"]["files"][0], "caf\xef\xbf\xbd.c3d");
 }
 
+// A file cut to the take's frames (load_take) is named in every report, with its own count;
+// the JSON key is there only then.
+TEST(DetectionWriter, ReportsSayWhichFilesWereCutToTheTakesFrames) {
+  Take take = markers();
+  take.files = {"hand.bvh", "box.bvh"};
+  take.file_frames = {11, 10};
+  const std::vector<Constraint> constraints = {constraint(0, 1, 1, 8)};
+  const DetectionCounts counts{3, 0, {}};
+  std::ostringstream json, text, html;
+  write_detection_json(json, take, DetectionSettings{}, constraints, counts);
+  write_detection_text(text, take, DetectionSettings{}, constraints, counts);
+  write_html_report(html, take, DetectionSettings{}, constraints, counts);
+  const nlohmann::json j = nlohmann::json::parse(json.str());
+  EXPECT_EQ(j["take"]["file_frames"], (std::vector<std::size_t>{11, 10}));
+  const std::string note = "hand.bvh (11 frames, its first 10 read)";
+  EXPECT_NE(text.str().find(note), std::string::npos) << text.str();
+  EXPECT_EQ(text.str().find("box.bvh ("), std::string::npos);
+  EXPECT_NE(html.str().find(note), std::string::npos);
+  take.file_frames = {10, 10};
+  std::ostringstream uncut;
+  write_detection_json(uncut, take, DetectionSettings{}, constraints, counts);
+  EXPECT_FALSE(nlohmann::json::parse(uncut.str())["take"].contains("file_frames"));
+}
+
 TEST(DetectionWriter, JsonCountsTheInterpolatedFramesOfEachConstraint) {
   const Take take = markers();
   const std::vector<Constraint> constraints = {

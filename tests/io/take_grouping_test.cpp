@@ -9,36 +9,13 @@
 
 #include <gtest/gtest.h>
 
+#include "io/bvh_test_text.hpp"
 #include "test_support.hpp"
 
 namespace stillpoint {
 namespace {
 
-// A chain of `joints` joints (a ROOT with 6 channels, the others with 3), `frames` frames.
-std::string chain_bvh(const std::string& root, int joints, int frames,
-                      double frame_time = 1.0 / 120) {
-  std::string s = "HIERARCHY\nROOT " + root +
-                  "\n{\n  OFFSET 0 0 0\n"
-                  "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
-  for (int j = 1; j < joints; ++j) {
-    s += "JOINT J" + std::to_string(j) +
-         "\n{\n  OFFSET 0 5 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n";
-  }
-  s += "End Site\n{\n  OFFSET 0 5 0\n}\n";
-  for (int j = 0; j < joints; ++j) {
-    s += "}\n";
-  }
-  s += "MOTION\nFrames: " + std::to_string(frames) + "\nFrame Time: " + std::to_string(frame_time) +
-       "\n";
-  for (int f = 0; f < frames; ++f) {
-    s += std::to_string(f);
-    for (int k = 1; k < 6 + 3 * (joints - 1); ++k) {
-      s += " 0";
-    }
-    s += "\n";
-  }
-  return s;
-}
+using test::chain_bvh;
 
 class TakeGrouping : public ::testing::Test {
  protected:
@@ -63,6 +40,19 @@ TEST_F(TakeGrouping, APropFolderIsOneTakeWithTheHandsOfItsLength) {
   EXPECT_EQ(groups[0], (std::vector<std::string>{left, mug, right}));
   EXPECT_EQ(groups[1], std::vector<std::string>{walk});   // another length
   EXPECT_EQ(groups[2], std::vector<std::string>{other});  // another folder
+}
+
+TEST_F(TakeGrouping, FilesAFrameApartAreOneTake) {
+  // An object exported a frame short of the hands, as exporters do: still one take (the
+  // loader cuts it to the common frames); 2 % apart is another take.
+  const std::string left = add("bottle/leftHand.bvh", chain_bvh("WRIST", 6, 400));
+  const std::string bottle = add("bottle/bottle.bvh", chain_bvh("bottle", 1, 399));
+  const std::string right = add("bottle/rightHand.bvh", chain_bvh("WRIST", 6, 401));
+  const std::string walk = add("bottle/walk.bvh", chain_bvh("Hips", 6, 391));
+  const auto groups = group_take_files({left, bottle, right, walk});
+  ASSERT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups[0], (std::vector<std::string>{left, bottle, right}));
+  EXPECT_EQ(groups[1], std::vector<std::string>{walk});
 }
 
 TEST_F(TakeGrouping, NamesDecideBetweenTakesOfOneLength) {

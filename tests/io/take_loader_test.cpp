@@ -331,9 +331,49 @@ TEST(TakeLoader, FilesThatDoNotShareAClockAreRejected) {
       ADD_FAILURE();
     } catch (const InputError& e) {
       EXPECT_EQ(e.file(), other);
-      EXPECT_NE(e.message().find("share frame count and frame time"), std::string::npos)
+      EXPECT_NE(e.message().find("share frame time, and frame count to within 1 %"),
+                std::string::npos)
           << e.what();
     }
+  }
+}
+
+TEST(TakeLoader, FilesAFewFramesApartAreCutToTheirCommonFrames) {
+  EXPECT_TRUE(same_take_length(4000, 4000));
+  EXPECT_TRUE(same_take_length(4000, 3960));
+  EXPECT_FALSE(same_take_length(4000, 3959));
+  EXPECT_TRUE(same_take_length(99, 100));
+  EXPECT_FALSE(same_take_length(98, 99));  // 1 % of 99 is no whole frame
+  EXPECT_FALSE(same_take_length(2, 1));
+  EXPECT_FALSE(same_take_length(0, 1));
+  EXPECT_TRUE(same_take_length(0, 0));
+  const TempFile hand(test::chain_bvh("WRIST", 4, 200), "leftHand.bvh");
+  const TempFile mug(test::chain_bvh("mug1", 1, 199), "mug1.bvh");
+  const TempFile other(test::chain_bvh("WRIST", 4, 201), "rightHand.bvh");
+  const Take take = load_take({hand.path(), mug.path(), other.path()}, {Unit::cm});
+  EXPECT_EQ(take.frames, 199u);
+  EXPECT_EQ(take.file_frames, (std::vector<std::size_t>{200, 199, 201}));
+  EXPECT_TRUE(take.files_cut());
+  for (const Object& o : take.objects) {
+    ASSERT_EQ(o.world.size(), 199u) << o.name;
+    // The first frames, not resampled: frame f has the root at x = f.
+    EXPECT_EQ(o.world.back().translation.x(), 198.0) << o.name;
+  }
+  const Take same = load_take({hand.path()}, {Unit::cm});
+  EXPECT_FALSE(same.files_cut());
+  EXPECT_EQ(same.file_frames, (std::vector<std::size_t>{200}));
+  // Three frames apart is more than 1 % of 201: the file that widens the spread is named,
+  // with the counts that would do.
+  const TempFile short_hand(test::chain_bvh("WRIST", 4, 198), "short.bvh");
+  try {
+    load_take({other.path(), hand.path(), short_hand.path()}, {Unit::cm});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), short_hand.path());
+    EXPECT_NE(e.message().find("has 198 frames at 0.008333 s per frame, expected 199 to 202 "
+                               "frames at 0.008333 s per frame like the take's other files"),
+              std::string::npos)
+        << e.what();
   }
 }
 
