@@ -52,9 +52,9 @@ constexpr std::size_t kBvhMaxDepth = 256;
 
 // Parses BVH text. `path` is used in error messages only. Throws InputError naming the path,
 // the line and what was expected. Accepts LF, CRLF and CR alone (line numbers then count
-// CRs), tabs, several ROOTs, End Sites, position channels on any joint and any rotation
-// order. Large motion data is read on up to `threads` threads (0: one per CPU); the result
-// and the errors do not depend on it.
+// CRs), tabs, keywords and channel names in any case, several ROOTs, End Sites, position
+// channels on any joint and any rotation order. Large motion data is read on up to
+// `threads` threads (0: one per CPU); the result and the errors do not depend on it.
 BvhFile parse_bvh(std::string_view text, const std::string& path, std::size_t threads = 0);
 
 // Reads and parses a BVH file. Throws InputError when it cannot be read or is malformed.

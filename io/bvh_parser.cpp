@@ -17,6 +17,7 @@
 #include "io/decimal.hpp"
 #include "io/file_bytes.hpp"
 #include "io/input_error.hpp"
+#include "kernel/ascii.hpp"
 #include "kernel/parallel_for.hpp"
 #include "kernel/take.hpp"
 
@@ -47,7 +48,7 @@ class Parser {
     if (tok.empty()) {
       fail(0, "empty file, expected a BVH file starting with HIERARCHY");
     }
-    if (tok != "HIERARCHY") {
+    if (!ascii_iequals(tok, "HIERARCHY")) {
       fail(tok_line_, "expected HIERARCHY at the start of a BVH file, found " + quote_bytes(tok));
     }
     parse_hierarchy(file);
@@ -109,7 +110,7 @@ class Parser {
 
   void expect(std::string_view want, const std::string& context) {
     const std::string_view tok = next();
-    if (tok != want) {
+    if (!ascii_iequals(tok, want)) {
       fail(tok.empty() ? line_ : tok_line_,
            "expected '" + std::string(want) + "' " + context + ", found " +
                (tok.empty() ? std::string("the end of the file") : quote_bytes(tok)));
@@ -191,14 +192,14 @@ class Parser {
     std::vector<Open> stack;
     for (;;) {
       std::string_view tok = next();
-      if (tok == "MOTION") {
+      if (ascii_iequals(tok, "MOTION")) {
         break;
       }
       if (tok.empty()) {
         fail(line_, file.joints.empty() ? "unexpected end of file, expected ROOT"
                                         : "unexpected end of file, expected MOTION");
       }
-      if (tok == "ROOT") {
+      if (ascii_iequals(tok, "ROOT")) {
         open_joint(file, std::nullopt, tok_line_, stack);
         parse_body(file, stack);
         continue;
@@ -219,7 +220,7 @@ class Parser {
       BvhJoint& joint = file.joints[top.joint];
       const std::string_view tok = next();
       const std::size_t line = tok_line_;
-      if (tok == "OFFSET") {
+      if (ascii_iequals(tok, "OFFSET")) {
         if (top.has_offset) {
           fail(line, "a second OFFSET in " + quote_bytes(joint.name));
         }
@@ -233,19 +234,19 @@ class Parser {
           joint.offset = o;
         }
         top.has_offset = true;
-      } else if (tok == "CHANNELS" && !top.end_site) {
+      } else if (ascii_iequals(tok, "CHANNELS") && !top.end_site) {
         if (top.has_channels) {
           fail(line, "a second CHANNELS in " + quote_bytes(joint.name));
         }
         parse_channels(file, joint, line);
         top.has_channels = true;
-      } else if (tok == "JOINT" && !top.end_site) {
+      } else if (ascii_iequals(tok, "JOINT") && !top.end_site) {
         if (!top.has_offset) {
           fail(line, "expected OFFSET before JOINT in " + quote_bytes(joint.name));
         }
         const std::size_t parent = top.joint;
         open_joint(file, parent, line, stack);
-      } else if (tok == "End" && !top.end_site) {
+      } else if (ascii_iequals(tok, "End") && !top.end_site) {
         expect("Site", "after 'End'");
         expect("{", "after 'End Site'");
         if (stack.size() >= kBvhMaxDepth) {
@@ -258,7 +259,7 @@ class Parser {
                          (top.end_site ? "the End Site of " : "joint ") + quote_bytes(joint.name));
         }
         stack.pop_back();
-      } else if (tok.empty() || tok == "MOTION" || tok == "ROOT") {
+      } else if (tok.empty() || ascii_iequals(tok, "MOTION") || ascii_iequals(tok, "ROOT")) {
         fail(tok.empty() ? line_ : line,
              std::string(tok.empty() ? "unexpected end of file" : "unbalanced braces") +
                  ": expected '}' to close " + (top.end_site ? "the End Site of " : "joint ") +
@@ -295,17 +296,17 @@ class Parser {
                        " channel names on its line, expected " + std::to_string(n));
       }
       BvhChannel c;
-      if (name == "Xposition") {
+      if (ascii_iequals(name, "Xposition")) {
         c = BvhChannel::Xposition;
-      } else if (name == "Yposition") {
+      } else if (ascii_iequals(name, "Yposition")) {
         c = BvhChannel::Yposition;
-      } else if (name == "Zposition") {
+      } else if (ascii_iequals(name, "Zposition")) {
         c = BvhChannel::Zposition;
-      } else if (name == "Xrotation") {
+      } else if (ascii_iequals(name, "Xrotation")) {
         c = BvhChannel::Xrotation;
-      } else if (name == "Yrotation") {
+      } else if (ascii_iequals(name, "Yrotation")) {
         c = BvhChannel::Yrotation;
-      } else if (name == "Zrotation") {
+      } else if (ascii_iequals(name, "Zrotation")) {
         c = BvhChannel::Zrotation;
       } else {
         fail(line, "unknown channel name " + quote_bytes(name) +
@@ -334,7 +335,7 @@ class Parser {
 
   void parse_motion_header(BvhFile& file) {
     std::string_view tok = next();
-    if (tok.substr(0, 7) != "Frames:") {
+    if (!ascii_iequals(tok.substr(0, 7), "Frames:")) {
       fail(tok.empty() ? line_ : tok_line_,
            "expected 'Frames:' after MOTION, found " +
                (tok.empty() ? std::string("the end of the file") : quote_bytes(tok)));
@@ -355,7 +356,7 @@ class Parser {
     frames_line_ = frames_line;
     expect("Frame", "after the frame count");
     tok = next();
-    if (tok.substr(0, 5) != "Time:") {
+    if (!ascii_iequals(tok.substr(0, 5), "Time:")) {
       fail(tok.empty() ? line_ : tok_line_,
            "expected 'Time:' after 'Frame', found " +
                (tok.empty() ? std::string("the end of the file") : quote_bytes(tok)));

@@ -2,8 +2,10 @@
 // ASCII case folding for names and file extensions, and control characters in names
 // (locale-independent, so deterministic).
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace stillpoint {
 
@@ -14,6 +16,22 @@ inline std::string ascii_lower(std::string s) {
     }
   }
   return s;
+}
+
+// Whether `a` and `b` are equal but for the case of ASCII letters.
+inline bool ascii_iequals(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) {
+    return false;
+  }
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    char x = a[i], y = b[i];
+    x = x >= 'A' && x <= 'Z' ? static_cast<char>(x - 'A' + 'a') : x;
+    y = y >= 'A' && y <= 'Z' ? static_cast<char>(y - 'A' + 'a') : y;
+    if (x != y) {
+      return false;
+    }
+  }
+  return true;
 }
 
 // `s` with its control characters (below 0x20, and DEL) as '?', so that a name read from a

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -72,6 +74,35 @@ TEST(BvhParser, AcceptsCrlfTabsAndSignedNumbers) {
   EXPECT_EQ(f.frames, 2u);
   EXPECT_EQ(f.frame(1)[0], 1.0);
   EXPECT_EQ(f.frame(1)[2], -5.0);
+}
+
+TEST(BvhParser, KeywordsAndChannelNamesInAnyCase) {
+  // Exporters and hand edits write "End site", "XPOSITION", "frame time:"; joint names
+  // keep their case.
+  std::string text = small_bvh("hips");
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"HIERARCHY", "hierarchy"},
+           {"ROOT", "Root"},
+           {"OFFSET 0 0 0", "offset 0 0 0"},
+           {"CHANNELS 6", "channels 6"},
+           {"Xposition", "XPOSITION"},
+           {"Zrotation Xrotation", "zrotation xROTATION"},
+           {"JOINT", "joint"},
+           {"End Site", "end SITE"},
+           {"MOTION", "Motion"},
+           {"Frames:", "FRAMES:"},
+           {"Frame Time:", "frame time:"}}) {
+    text = replace(text, from, to);
+  }
+  const BvhFile f = parse_bvh(text, "case.bvh");
+  const BvhFile g = parse_bvh(small_bvh("hips"), "ok.bvh");
+  EXPECT_EQ(f.values, g.values);
+  EXPECT_EQ(f.joints[0].name, "hips");
+  EXPECT_EQ(f.joints[1].channels, g.joints[1].channels);
+  EXPECT_EQ(f.joints[0].channels, g.joints[0].channels);
+  EXPECT_EQ(f.joints[1].end_sites, g.joints[1].end_sites);
+  expect_error(replace(small_bvh(), "Xposition", "Xpositions"), 5,
+               "unknown channel name 'Xpositions'");
 }
 
 TEST(BvhParser, AcceptsClassicMacLineEnds) {
