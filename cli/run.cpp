@@ -25,8 +25,10 @@
 #include "io/contact_comparison.hpp"
 #include "io/contact_labels.hpp"
 #include "io/detection_writer.hpp"
+#include "io/gait_events_writer.hpp"
 #include "io/html_report_writer.hpp"
 #include "io/input_error.hpp"
+#include "io/report_summary.hpp"
 #include "io/take_loader.hpp"
 #include "io/take_summary_writer.hpp"
 #include "kernel/ascii.hpp"
@@ -150,6 +152,8 @@ int run_detect(const TakeArgs& args, const DetectionSettings& settings, std::ost
       write_constraints_csv(o, take, d.constraints);
     } else if (args.format == "contacts") {
       write_contact_csv(o, world_contacts(take, d.constraints, d.examined_against_world));
+    } else if (args.format == "events") {
+      write_gait_events_csv(o, take, gait_events(summarize(take, d.constraints).feet, take.frames));
     } else {
       write_detection_text(o, take, settings, d.constraints, counts);
     }
@@ -240,10 +244,10 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     add_take_args(*detect, detect_args);
     detect
         ->add_option("--format", detect_args.format,
-                     "text (default), json, csv (a row per constraint) or contacts (a row per "
+                     "text (default), json, csv (a row per constraint), contacts (a row per "
                      "frame, a 0/1 column per object examined against the world: the labels "
-                     "compare reads)")
-        ->check(CLI::IsMember({"text", "json", "csv", "contacts"}));
+                     "compare reads) or events (a row per foot strike and foot off)")
+        ->check(CLI::IsMember({"text", "json", "csv", "contacts", "events"}));
     detect->add_option("--html", detect_args.html,
                        "also write a self-contained HTML report (timeline, top view) to this file");
     add_detection_options(*detect, detect_options);
@@ -254,7 +258,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
         "  stillpoint detect --references world,Ball --objects RightHand,Ball dance.bvh\n"
         "  stillpoint detect --references all --drift-tolerance 0.01 take.bvh\n"
         "  stillpoint detect --references world --format csv trial.c3d\n"
-        "  stillpoint detect --format contacts -o contacts.csv walk.bvh");
+        "  stillpoint detect --format contacts -o contacts.csv walk.bvh\n"
+        "  stillpoint detect --format events trial.c3d");
   }
 
   CompareArgs compare_args;

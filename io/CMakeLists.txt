@@ -11,6 +11,7 @@ add_library(stillpoint_io STATIC
   detection_writer.cpp
   file_bytes.cpp
   frame_grid.cpp
+  gait_events_writer.cpp
   gltf_reader.cpp
   gltf_stream.cpp
   html_report_writer.cpp

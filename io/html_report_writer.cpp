@@ -193,7 +193,7 @@ void foot_charts(std::ostream& out, const Take& take, const std::vector<Constrai
     out << "<h3>" << escape(foot.foot) << "</h3>\n<svg class=\"foot\" width=\"" << width
         << "\" height=\"" << height << "\" viewBox=\"0 0 " << width << ' ' << height << "\">\n";
     for (const Constraint& c : cs) {
-      if (!c.reference && is_under(take, c.object, foot.object)) {
+      if (!c.reference && std::binary_search(foot.parts.begin(), foot.parts.end(), c.object)) {
         out << "<rect class=\"band\" x=\"" << num(label + c.start * x_per_frame, 6)
             << "\" y=\"0\" width=\"" << num(std::max(1.0, (c.end - c.start) * x_per_frame), 6)
             << "\" height=\"" << height << "\"><title>" << escape(details(take, c))

@@ -12,7 +12,71 @@ bool is_foot_top(const std::string& name) {
   return n.find("foot") != std::string::npos || n.find("ankle") != std::string::npos;
 }
 
+// The label after the subject ("Daphnee:LHEE": "LHEE") and the subject ("Daphnee").
+std::pair<std::string, std::string> subject_and_label(const std::string& name) {
+  const std::size_t colon = name.rfind(':');
+  return colon == std::string::npos
+             ? std::pair<std::string, std::string>{std::string(), name}
+             : std::pair<std::string, std::string>{name.substr(0, colon), name.substr(colon + 1)};
+}
+
+// The length of the side prefix of `label` ("L" of "LFOOT", "Right" of "RightFoot") and its
+// side, 'L' or 'R'; 0 when it has none.
+std::pair<std::size_t, char> side_prefix(const std::string& label) {
+  const std::string lower = ascii_lower(label);
+  if (lower.rfind("left", 0) == 0) {
+    return {4, 'L'};
+  }
+  if (lower.rfind("right", 0) == 0) {
+    return {5, 'R'};
+  }
+  if (label.size() >= 2 && (label[0] == 'L' || label[0] == 'R') && label[1] >= 'A' &&
+      label[1] <= 'Z') {
+    return {1, label[0]};
+  }
+  return {0, 0};
+}
+
+bool is_foot_marker_code(const std::string& code) {
+  const std::string c = ascii_lower(code);
+  for (const char* m :
+       {"hee", "heel", "cal", "toe", "ank", "fmh", "vmh", "mt1", "mt2", "mt5", "fo", "to"}) {
+    if (c == m) {
+      return true;
+    }
+  }
+  return c.find("toe") != std::string::npos;
+}
+
 }  // namespace
+
+std::vector<std::size_t> foot_parts(const Take& take, std::size_t foot) {
+  const auto [subject, label] = subject_and_label(take.objects[foot].name);
+  const auto [length, side] = side_prefix(label);
+  std::vector<char> has_children(take.objects.size(), 0);
+  for (const Object& o : take.objects) {
+    if (o.parent) {
+      has_children[*o.parent] = 1;
+    }
+  }
+  std::vector<std::size_t> parts;
+  for (std::size_t i = 0; i < take.objects.size(); ++i) {
+    if (is_under(take, i, foot)) {
+      parts.push_back(i);
+      continue;
+    }
+    const Object& o = take.objects[i];
+    if (length == 0 || o.parent || has_children[i] || o.prop) {
+      continue;
+    }
+    const auto [s, l] = subject_and_label(o.name);
+    const auto [n, m] = side_prefix(l);
+    if (s == subject && n > 0 && m == side && is_foot_marker_code(l.substr(n))) {
+      parts.push_back(i);
+    }
+  }
+  return parts;
+}
 
 bool is_foot_name(const std::string& name) {
   const std::string n = ascii_lower(name);
@@ -73,19 +137,29 @@ ReportSummary summarize(const Take& take, const std::vector<Constraint>& constra
     if (!is_foot_top(o.name) || (o.parent && is_foot_top(take.objects[*o.parent].name))) {
       continue;
     }
+    FootSummary foot{o.name, f, 0, 0, {}, foot_parts(take, f)};
+    std::vector<char> part(take.objects.size(), 0);
+    for (const std::size_t i : foot.parts) {
+      part[i] = 1;
+    }
     std::vector<bool> covered(take.frames, false);
     for (const Constraint& c : constraints) {
-      if (!c.reference && is_under(take, c.object, f)) {
+      if (!c.reference && part[c.object]) {
         for (std::size_t i = c.start; i <= c.end; ++i) {
           covered[i] = true;
         }
       }
     }
-    FootSummary foot{o.name, f, 0, 0};
     for (std::size_t i = 0; i < take.frames; ++i) {
       foot.frames += covered[i];
-      foot.footprints += covered[i] && (i == 0 || !covered[i - 1]);
+      if (covered[i] && (i == 0 || !covered[i - 1])) {
+        foot.prints.emplace_back(i, i);
+      }
+      if (covered[i]) {
+        foot.prints.back().second = i;
+      }
     }
+    foot.footprints = foot.prints.size();
     s.feet.push_back(foot);
   }
   for (std::size_t p = 0; p < take.objects.size(); ++p) {

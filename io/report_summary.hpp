@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kernel/constraint.hpp"
@@ -15,6 +16,10 @@ struct FootSummary {
   std::size_t object = 0;      // its index in Take::objects
   std::size_t footprints = 0;  // groups of overlapping world constraints on its segments
   std::size_t frames = 0;      // frames covered by them
+  // Each footprint's first and last frame, in frame order.
+  std::vector<std::pair<std::size_t, std::size_t>> prints;
+  // The objects whose world constraints make its footprints (foot_parts), in take order.
+  std::vector<std::size_t> parts;
 };
 
 struct PropSummary {
@@ -37,8 +42,8 @@ struct ReportSummary {
 };
 
 // Feet are the objects whose name contains "foot" or "ankle" (any case) and whose parent's
-// does not; a foot's segments are it and everything under it (toes). A footprint is a
-// maximal run of frames covered by world constraints on those segments. Props are the
+// does not; a foot's parts are foot_parts. A footprint is a maximal run of frames covered by
+// world constraints on its parts. Props are the
 // objects marked prop; `prop_examined_with_holder` (per object, empty: all) says which were
 // examined against an object that is no prop.
 ReportSummary summarize(const Take& take, const std::vector<Constraint>& constraints,
@@ -46,6 +51,15 @@ ReportSummary summarize(const Take& take, const std::vector<Constraint>& constra
 
 // Whether `name` names a foot segment (foot, ankle or toe, any case).
 bool is_foot_name(const std::string& name);
+
+// The parts of foot `foot` (an object index): it and everything under it (toes); and, for a
+// foot named with its side ("LFOOT_CGM_2.4", "RightFoot": L or R then a capital, or Left or
+// Right), the objects without parent or children, and no props, of the same subject (the label
+// before a colon) named with that side and a foot marker or segment of the gait-lab marker sets
+// (Plug-in Gait, CGM): HEE, HEEL, CAL, TOE, ANK, FMH, VMH, MT1, MT2, MT5, FO, TO, or any name
+// with TOE ("LTOES_CGM_2.4O"): a C3D file's markers and model segments, which have no
+// hierarchy. In take order.
+std::vector<std::size_t> foot_parts(const Take& take, std::size_t foot);
 
 // Whether object i is `ancestor` or lies under it.
 bool is_under(const Take& take, std::size_t i, std::size_t ancestor);

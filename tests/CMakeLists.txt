@@ -30,6 +30,8 @@ add_executable(stillpoint_tests
   io/contact_labels_test.cpp
   io/text_format_test.cpp
   io/detection_writer_test.cpp
+  io/gait_events_writer_test.cpp
+  io/report_summary_test.cpp
   io/bvh_kinematics_test.cpp
   io/take_grouping_test.cpp
   io/take_loader_test.cpp

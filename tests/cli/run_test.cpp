@@ -1,5 +1,6 @@
 #include "cli/run.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -181,6 +182,53 @@ TEST(Cli, CsvHoldsTheSameConstraintsAsJson) {
     EXPECT_NEAR(std::stod(f[8]), c["point"][0].get<double>(), 1e-12);
   }
   EXPECT_EQ(row, j["constraints"].size());
+}
+
+// --format events: a strike where a run of the foot's world constraints begins and an off
+// where it ends, but at the take's ends; the runs taken here from the JSON report.
+TEST(Cli, EventsBoundTheRunsOfTheFeetsWorldConstraints) {
+  const auto j =
+      nlohmann::json::parse(run_cli({"detect", "--format", "json", test::bundled_take()}).out);
+  const std::size_t frames = j["take"]["frames"];
+  std::vector<std::string> want;
+  for (const std::string foot : {"LeftAnkle", "RightAnkle"}) {
+    const std::string toe = foot.substr(0, foot.size() - 5) + "Toe";
+    std::vector<char> covered(frames, 0);
+    for (const auto& c : j["constraints"]) {
+      if (c["reference"] == "world" && (c["object"] == foot || c["object"] == toe)) {
+        for (std::size_t f = c["start"]; f <= c["end"].get<std::size_t>(); ++f) {
+          covered[f] = 1;
+        }
+      }
+    }
+    for (std::size_t f = 1; f + 1 < frames; ++f) {
+      if (covered[f] && !covered[f - 1]) {
+        want.push_back(foot + ",strike," + std::to_string(f));
+      }
+      if (covered[f] && !covered[f + 1]) {
+        want.push_back(foot + ",off," + std::to_string(f));
+      }
+    }
+  }
+  const Result r = run_cli({"detect", "--format", "events", test::bundled_take()});
+  ASSERT_EQ(r.code, 0);
+  std::istringstream in(r.out);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "foot,event,frame,file_frame,time");
+  std::vector<std::string> got;
+  std::size_t previous = 0;
+  while (std::getline(in, line)) {
+    const std::size_t third = line.find(',', line.find(',', line.find(',') + 1) + 1);
+    got.push_back(line.substr(0, third));
+    const std::size_t frame = std::stoul(line.substr(line.find(',', line.find(',') + 1) + 1));
+    EXPECT_GE(frame, previous) << line;  // in frame order
+    previous = frame;
+  }
+  std::sort(want.begin(), want.end());
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(got, want);
+  EXPECT_GE(got.size(), 20u);  // about 15 steps
 }
 
 TEST(Cli, TextReportFitsIn100Columns) {

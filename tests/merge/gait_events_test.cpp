@@ -1,7 +1,7 @@
 // The labelled gait events of a real over-ground walk (../shared/data/mocap, skipped when
-// absent; events from MANIFEST.md): each foot strike starts, and each foot off ends, a
-// constraint of that foot against the world; and the force plate's loaded frames are one
-// foot's contact.
+// absent; events from MANIFEST.md) against those stillpoint reports (`--format events`):
+// each foot strike starts, and each foot off ends, a footprint of that foot; and the force
+// plate's loaded frames are one foot's footprint.
 
 #include <algorithm>
 #include <cmath>
@@ -12,23 +12,14 @@
 
 #include <gtest/gtest.h>
 
+#include "io/gait_events_writer.hpp"
+#include "io/report_summary.hpp"
 #include "io/take_loader.hpp"
 #include "merge/detect_constraints.hpp"
 #include "test_support.hpp"
 
 namespace stillpoint {
 namespace {
-
-// The foot's objects: its Plug-in Gait and CGM 2.4 segments (foot, toes) and its markers.
-bool of_foot(const std::string& name, char side) {
-  for (const char* part :
-       {"FO", "TO", "FOOT_CGM_2.4", "TOES_CGM_2.4", "HEE", "TOE", "FMH", "VMH", "ANK"}) {
-    if (name == std::string(1, side) + part) {
-      return true;
-    }
-  }
-  return false;
-}
 
 TEST(GaitEvents, FootStrikesAndFootOffsBoundTheFeetsConstraints) {
   STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
@@ -53,26 +44,22 @@ TEST(GaitEvents, FootStrikesAndFootOffsBoundTheFeetsConstraints) {
                                   {'L', true, 1.59},  {'L', true, 2.732}, {'L', true, 3.80},
                                   {'L', true, 4.84},  {'R', false, 1.70}, {'R', false, 2.78},
                                   {'R', false, 3.87}, {'R', false, 4.92}};
-  // Each foot's contact: the frames any of its constraints covers, as intervals.
+  // Each foot's footprints, as the reports count them (report_summary.hpp: the CGM 2.4 foot
+  // segment with its side's foot markers and segments), and the events from them.
+  const ReportSummary summary = summarize(take, d.constraints);
+  ASSERT_EQ(summary.feet.size(), 2u);
+  const std::vector<GaitEvent> found = gait_events(summary.feet, take.frames);
   std::vector<long> onsets[2], offsets[2];
   for (const int side : {0, 1}) {
-    std::vector<bool> covered(take.frames, false);
-    for (const Constraint& c : d.constraints) {
-      if (of_foot(take.objects[c.object].name, "LR"[side])) {
-        std::fill(covered.begin() + static_cast<long>(c.start),
-                  covered.begin() + static_cast<long>(c.end) + 1, true);
-      }
-    }
-    for (std::size_t f = 0; f < take.frames; ++f) {
-      if (covered[f] && (f == 0 || !covered[f - 1])) {
-        onsets[side].push_back(static_cast<long>(f));
-      }
-      if (covered[f] && (f + 1 == take.frames || !covered[f + 1])) {
-        offsets[side].push_back(static_cast<long>(f));
+    const FootSummary& foot = summary.feet[side];
+    ASSERT_EQ(foot.foot, std::string(1, "LR"[side]) + "FOOT_CGM_2.4");
+    for (const GaitEvent& e : found) {
+      if (e.foot == foot.foot) {
+        (e.strike ? onsets : offsets)[side].push_back(static_cast<long>(e.frame));
       }
     }
     // One stance per step: five for the right foot, five for the left (both cut by the take).
-    EXPECT_EQ(onsets[side].size(), 5u) << "LR"[side];
+    EXPECT_EQ(foot.footprints, 5u) << "LR"[side];
   }
   long worst = 0, total = 0;
   for (const Event& e : events) {
@@ -99,12 +86,12 @@ TEST(GaitEvents, FootStrikesAndFootOffsBoundTheFeetsConstraints) {
   ASSERT_EQ(spans.size(), 1u);
   bool matched = false;
   for (const int side : {0, 1}) {
-    for (std::size_t k = 0; k < onsets[side].size(); ++k) {
-      const long onset_error = onsets[side][k] - static_cast<long>(spans[0].first);
-      const long end_error = offsets[side][k] - static_cast<long>(spans[0].second);
+    for (const auto& [first, last] : summary.feet[side].prints) {
+      const long onset_error = static_cast<long>(first) - static_cast<long>(spans[0].first);
+      const long end_error = static_cast<long>(last) - static_cast<long>(spans[0].second);
       if (std::labs(onset_error) <= 5 && std::labs(end_error) <= 5) {
-        std::printf("plate loaded %zu-%zu: %c foot in contact %ld-%ld\n", spans[0].first,
-                    spans[0].second, "LR"[side], onsets[side][k], offsets[side][k]);
+        std::printf("plate loaded %zu-%zu: %c foot in contact %zu-%zu\n", spans[0].first,
+                    spans[0].second, "LR"[side], first, last);
         matched = true;
       }
     }

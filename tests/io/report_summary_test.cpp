@@ -1,0 +1,95 @@
+// foot_parts and the footprints of summarize: a skeleton's foot is its subtree; a marker
+// take's foot also holds its side's foot markers and segments.
+
+#include "io/report_summary.hpp"
+
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+
+namespace stillpoint {
+namespace {
+
+Take named(const std::vector<std::pair<std::string, std::optional<std::size_t>>>& objects,
+           std::size_t frames = 10) {
+  Take take;
+  take.frames = frames;
+  take.fps = 100.0;
+  for (const auto& [name, parent] : objects) {
+    Object o;
+    o.name = name;
+    o.parent = parent;
+    o.world.resize(frames);
+    take.objects.push_back(o);
+  }
+  return take;
+}
+
+std::vector<std::string> names(const Take& take, const std::vector<std::size_t>& parts) {
+  std::vector<std::string> out;
+  for (const std::size_t i : parts) {
+    out.push_back(take.objects[i].name);
+  }
+  return out;
+}
+
+TEST(FootParts, ASkeletonsFootIsItsSubtree) {
+  Take take = named({{"Hips", std::nullopt},
+                     {"LeftUpLeg", 0},
+                     {"LeftFoot", 1},
+                     {"LeftToeBase", 2},
+                     {"RightFoot", 0},
+                     {"LToe", std::nullopt},  // a root of its own: a prop, not a marker
+                     {"LHEE", std::nullopt}});
+  take.objects[5].prop = true;
+  EXPECT_EQ(names(take, foot_parts(take, 2)),
+            (std::vector<std::string>{"LeftFoot", "LeftToeBase", "LHEE"}));
+  EXPECT_EQ(names(take, foot_parts(take, 4)), (std::vector<std::string>{"RightFoot"}));
+}
+
+TEST(FootParts, AMarkerTakesFootHoldsItsSidesFootMarkersAndSegments) {
+  const Take take = named({{"LFOOT_CGM_2.4", std::nullopt},
+                           {"LTOES_CGM_2.4O", std::nullopt},
+                           {"LFO", std::nullopt},
+                           {"LHEE", std::nullopt},
+                           {"LTOE", std::nullopt},
+                           {"lfmh", std::nullopt},
+                           {"LVMH", std::nullopt},
+                           {"LANK", std::nullopt},
+                           {"LKNE", std::nullopt},
+                           {"RHEE", std::nullopt},
+                           {"Other:LHEE", std::nullopt},
+                           {"LeftHeel", std::nullopt},
+                           {"Daphnee:LTOE", std::nullopt}});
+  EXPECT_EQ(names(take, foot_parts(take, 0)),
+            (std::vector<std::string>{"LFOOT_CGM_2.4", "LTOES_CGM_2.4O", "LFO", "LHEE", "LTOE",
+                                      "LVMH", "LANK", "LeftHeel"}));
+  // A foot without a side in its name has only its subtree.
+  const Take plain = named({{"foot", std::nullopt}, {"LHEE", std::nullopt}});
+  EXPECT_EQ(names(plain, foot_parts(plain, 0)), (std::vector<std::string>{"foot"}));
+}
+
+TEST(FootParts, FootprintsJoinTheConstraintsOfEveryPart) {
+  const Take take = named({{"LFOOT", std::nullopt},
+                           {"LHEE", std::nullopt},
+                           {"LTOE", std::nullopt},
+                           {"RHEE", std::nullopt}},
+                          100);
+  const std::vector<Constraint> cs{test::constraint(1, std::nullopt, 10, 30),  // heel strike
+                                   test::constraint(2, std::nullopt, 25, 50),  // toe off
+                                   test::constraint(0, std::nullopt, 70, 80),
+                                   test::constraint(3, std::nullopt, 0, 99),  // the other foot's
+                                   test::constraint(1, 2, 5, 95)};            // not the world
+  const ReportSummary s = summarize(take, cs);
+  ASSERT_EQ(s.feet.size(), 1u);
+  EXPECT_EQ(s.feet[0].footprints, 2u);
+  EXPECT_EQ(s.feet[0].frames, 41u + 11u);
+  EXPECT_EQ(s.feet[0].prints,
+            (std::vector<std::pair<std::size_t, std::size_t>>{{10, 50}, {70, 80}}));
+}
+
+}  // namespace
+}  // namespace stillpoint
