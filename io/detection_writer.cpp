@@ -113,6 +113,20 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
                   {"implied_through_world", counts.implied_through_world},
                   {"implied_along_skeleton", counts.implied_along_skeleton}};
   const ReportSummary summary = summarize(take, constraints, counts.prop_examined_with_holder);
+  if (!summary.feet.empty()) {
+    nlohmann::ordered_json feet = nlohmann::ordered_json::array();
+    for (const FootSummary& f : summary.feet) {
+      nlohmann::ordered_json prints = nlohmann::ordered_json::array();
+      for (const auto& [first, last] : f.prints) {
+        prints.push_back({first, last});
+      }
+      feet.push_back({{"foot", f.foot},
+                      {"footprints", f.footprints},
+                      {"frames", f.frames},
+                      {"prints", std::move(prints)}});
+    }
+    j["summary"]["feet"] = std::move(feet);
+  }
   if (!summary.props.empty()) {
     nlohmann::ordered_json props = nlohmann::ordered_json::array();
     for (const PropSummary& p : summary.props) {

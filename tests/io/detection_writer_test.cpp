@@ -77,6 +77,29 @@ TEST(DetectionWriter, ReportsSayWhichFilesWereCutToTheTakesFrames) {
   EXPECT_FALSE(nlohmann::json::parse(uncut.str())["take"].contains("file_frames"));
 }
 
+// summary.feet: the text report's footprints, with each one's first and last frame.
+TEST(DetectionWriter, JsonSummaryListsTheFootprintsOfEachFoot) {
+  Take take = markers();
+  take.objects[0].name = "LeftFoot";
+  take.objects[1].name = "LeftToe";
+  take.objects[1].prop = false;
+  take.objects[1].parent = 0;
+  const std::vector<Constraint> constraints = {
+      constraint(0, std::nullopt, 0, 2), constraint(1, std::nullopt, 2, 4),
+      constraint(1, std::nullopt, 7, 8), constraint(1, 0, 0, 9)};  // not the world
+  std::ostringstream json, text;
+  write_detection_json(json, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
+  write_detection_text(text, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
+  const nlohmann::json feet = nlohmann::json::parse(json.str())["summary"]["feet"];
+  ASSERT_EQ(feet.size(), 1u);
+  EXPECT_EQ(feet[0]["foot"], "LeftFoot");
+  EXPECT_EQ(feet[0]["footprints"], 2);
+  EXPECT_EQ(feet[0]["frames"], 7);
+  EXPECT_EQ(feet[0]["prints"], nlohmann::json::parse("[[0, 4], [7, 8]]"));
+  EXPECT_NE(text.str().find("footprints LeftFoot"), std::string::npos);
+  EXPECT_NE(text.str().find("2 (7 frames, 70.0 % of the take)"), std::string::npos) << text.str();
+}
+
 TEST(DetectionWriter, JsonCountsTheInterpolatedFramesOfEachConstraint) {
   const Take take = markers();
   const std::vector<Constraint> constraints = {
