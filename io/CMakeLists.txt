@@ -12,6 +12,7 @@ add_library(stillpoint_io STATIC
   file_bytes.cpp
   frame_grid.cpp
   gait_events_writer.cpp
+  labelled_event_match.cpp
   gltf_reader.cpp
   gltf_stream.cpp
   html_report_writer.cpp

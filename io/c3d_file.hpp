@@ -14,6 +14,13 @@
 
 namespace stillpoint {
 
+// An event the file labels (EVENT group), as gait labs write them: "Left" "Foot Strike".
+struct C3dEvent {
+  std::string context;  // EVENT:CONTEXTS, trimmed ("Left", "Right", "General")
+  std::string label;    // EVENT:LABELS, trimmed ("Foot Strike", "Foot Off")
+  double time = 0.0;    // EVENT:TIMES, seconds since the capture's start (its frame 1)
+};
+
 struct C3dFile {
   std::string path;
   // POINT:LABELS, then LABELS2, LABELS3... trimmed, one per point; a point without a label is
@@ -40,6 +47,9 @@ struct C3dFile {
   // or of another type is left out (`plate_numbers` says which are in).
   std::vector<std::vector<double>> plate_loads;
   std::vector<std::size_t> plate_numbers;  // 1-based, in FORCE_PLATFORM order
+  // The first EVENT:USED events of EVENT:TIMES (minutes and seconds per event), in file
+  // order; an event whose time is not a finite number of seconds is left out.
+  std::vector<C3dEvent> events;
 
   std::size_t points() const { return labels.size(); }
   const double* at(std::size_t frame, std::size_t point) const {

@@ -131,6 +131,7 @@ class Reader {
     data.analog_words = analog_words;
     read_points(out, data);
     read_plates(out, data);
+    read_events(out);
     return out;
   }
 
@@ -367,6 +368,22 @@ class Reader {
                                  : static_cast<double>(i16(p->data + 2 * k)));
     }
     return out;
+  }
+
+  // The labelled events (C3dFile::events).
+  void read_events(C3dFile& out) const {
+    const std::vector<double> times = values("EVENT", "TIMES");
+    const std::vector<std::string> contexts = strings("EVENT", "CONTEXTS");
+    const std::vector<std::string> labels = strings("EVENT", "LABELS");
+    const std::size_t used =
+        std::min(integer("EVENT", "USED").value_or(times.size() / 2), times.size() / 2);
+    for (std::size_t k = 0; k < used; ++k) {
+      const double t = 60.0 * times[2 * k] + times[2 * k + 1];
+      if (std::isfinite(t)) {
+        out.events.push_back({k < contexts.size() ? contexts[k] : std::string(),
+                              k < labels.size() ? labels[k] : std::string(), t});
+      }
+    }
   }
 
   // The vertical load of each force plate (C3dFile::plate_loads). A frame's analog words

@@ -1,5 +1,6 @@
 #include "io/detection_writer.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -8,7 +9,9 @@
 
 #include "io/clip_listing.hpp"
 #include "io/file_cut_note.hpp"
+#include "io/gait_events_writer.hpp"
 #include "io/json_text.hpp"
+#include "io/labelled_event_match.hpp"
 #include "io/report_summary.hpp"
 #include "io/text_format.hpp"
 
@@ -126,6 +129,23 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
                       {"prints", std::move(prints)}});
     }
     j["summary"]["feet"] = std::move(feet);
+  }
+  const std::vector<LabelledEventMatch> matches =
+      match_labelled_events(take, gait_events(summary.feet, take.frames));
+  if (!matches.empty()) {
+    nlohmann::ordered_json labelled = nlohmann::ordered_json::array();
+    for (const LabelledEventMatch& m : matches) {
+      const LabelledEvent& e = take.labelled_events[m.labelled];
+      nlohmann::ordered_json entry{{"context", e.context},   {"label", e.label},
+                                   {"time", e.time},         {"frame", *e.frame},
+                                   {"found_frame", nullptr}, {"error_frames", nullptr}};
+      if (m.found) {
+        entry["found_frame"] = *m.found;
+        entry["error_frames"] = static_cast<long long>(*m.found) - static_cast<long long>(*e.frame);
+      }
+      labelled.push_back(std::move(entry));
+    }
+    j["summary"]["labelled_events"] = std::move(labelled);
   }
   if (!summary.props.empty()) {
     nlohmann::ordered_json props = nlohmann::ordered_json::array();
@@ -266,6 +286,35 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
                   f.foot.c_str(), f.footprints, f.frames,
                   100.0 * static_cast<double>(f.frames) / static_cast<double>(take.frames));
     out << line;
+  }
+  const std::vector<LabelledEventMatch> matches =
+      match_labelled_events(take, gait_events(s.feet, take.frames));
+  if (!matches.empty()) {
+    std::size_t none = 0;
+    double worst = 0.0, total = 0.0;
+    for (const LabelledEventMatch& m : matches) {
+      if (!m.found) {
+        ++none;
+        continue;
+      }
+      const std::size_t at = *take.labelled_events[m.labelled].frame;
+      const double ms =
+          1000.0 * static_cast<double>(*m.found > at ? *m.found - at : at - *m.found) / take.fps;
+      worst = std::max(worst, ms);
+      total += ms;
+    }
+    const std::size_t found = matches.size() - none;
+    std::snprintf(line, sizeof line,
+                  "labelled   %zu foot strikes and offs in the file: ", matches.size());
+    out << line;
+    if (found == 0) {
+      out << "none found of their foot and kind\n";
+    } else {
+      std::snprintf(line, sizeof line, " within %.0f ms of one found (mean %.0f ms)", worst,
+                    total / static_cast<double>(found));
+      out << (none > 0 ? std::to_string(found) : std::string("each")) << line;
+      out << (none > 0 ? ", " + std::to_string(none) + " with none found" : std::string()) << '\n';
+    }
   }
   for (const PropSummary& p : s.props) {
     if (p.held_examined) {

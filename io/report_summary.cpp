@@ -50,6 +50,10 @@ bool is_foot_marker_code(const std::string& code) {
 
 }  // namespace
 
+char name_side(const std::string& name) {
+  return side_prefix(subject_and_label(name).second).second;
+}
+
 std::vector<std::size_t> foot_parts(const Take& take, std::size_t foot) {
   const auto [subject, label] = subject_and_label(take.objects[foot].name);
   const auto [length, side] = side_prefix(label);

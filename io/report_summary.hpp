@@ -61,6 +61,10 @@ bool is_foot_name(const std::string& name);
 // hierarchy. In take order.
 std::vector<std::size_t> foot_parts(const Take& take, std::size_t foot);
 
+// The side a name gives after its subject ("LFOOT_CGM_2.4", "Daphnee:RHEE", "RightFoot": L
+// or R then a capital, or Left or Right in any case): 'L', 'R', or 0 for none.
+char name_side(const std::string& name);
+
 // Whether object i is `ancestor` or lies under it.
 bool is_under(const Take& take, std::size_t i, std::size_t ancestor);
 

@@ -188,6 +188,17 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
         for (std::size_t k = 0; k < c3d.plate_loads.size(); ++k) {
           take.force_plates.push_back({f, c3d.plate_numbers[k], std::move(c3d.plate_loads[k])});
         }
+        // C3D times count from the capture's frame 1 (the file's frames are numbered from
+        // first_frame).
+        for (const C3dEvent& e : c3d.events) {
+          const double file_frame = std::round(e.time * c3d.rate) + 1.0;
+          const double row = file_frame - static_cast<double>(c3d.first_frame);
+          take.labelled_events.push_back(
+              {f, e.context, e.label, e.time,
+               row >= 0.0 && row < static_cast<double>(c3d.frames)
+                   ? std::optional<std::size_t>(static_cast<std::size_t>(row))
+                   : std::nullopt});
+        }
         if (f == 0) {
           take.file_first_frame = c3d.first_frame;
         }
@@ -246,6 +257,11 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
     for (ForcePlate& p : take.force_plates) {
       if (p.file == f) {
         p.load.resize(std::min(p.load.size(), take.frames));
+      }
+    }
+    for (LabelledEvent& e : take.labelled_events) {
+      if (e.file == f && e.frame && *e.frame >= take.frames) {
+        e.frame.reset();
       }
     }
   }

@@ -1,5 +1,6 @@
 #include "io/take_summary_writer.hpp"
 
+#include <cstdio>
 #include <iomanip>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "io/clip_listing.hpp"
 #include "io/file_cut_note.hpp"
 #include "io/json_text.hpp"
+#include "kernel/ascii.hpp"
 
 namespace stillpoint {
 namespace {
@@ -71,6 +73,20 @@ void write_take_summary_text(std::ostream& out, const Take& take) {
     }
     out << (spans.empty() ? " none\n" : "\n");
   }
+  if (!take.labelled_events.empty()) {
+    out << "labelled events: " << take.labelled_events.size() << '\n';
+  }
+  for (const LabelledEvent& e : take.labelled_events) {
+    char line[64];
+    std::snprintf(line, sizeof line, " at %.3f s", e.time);
+    out << "  " << replace_control_characters(e.context) << ' '
+        << replace_control_characters(e.label) << line;
+    if (take.files.size() > 1) {
+      out << " in " << take.files[e.file];
+    }
+    out << (e.frame ? ", frame " + std::to_string(*e.frame) : std::string(", outside the take"))
+        << '\n';
+  }
 }
 
 void write_take_summary_json(std::ostream& out, const Take& take) {
@@ -110,6 +126,16 @@ void write_take_summary_json(std::ostream& out, const Take& take) {
     plates.push_back(std::move(e));
   }
   j["force_plates"] = std::move(plates);
+  nlohmann::ordered_json events = nlohmann::ordered_json::array();
+  for (const LabelledEvent& e : take.labelled_events) {
+    events.push_back(
+        {{"file", take.files[e.file]},
+         {"context", e.context},
+         {"label", e.label},
+         {"time", e.time},
+         {"frame", e.frame ? nlohmann::ordered_json(*e.frame) : nlohmann::ordered_json(nullptr)}});
+  }
+  j["labelled_events"] = std::move(events);
   j["clips"] = clips_json(take);
   out << json_text(j) << '\n';
 }

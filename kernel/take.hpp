@@ -76,6 +76,17 @@ struct Clip {
   bool read = false;
 };
 
+// A gait event a file labels (a C3D file's EVENT group), for reports to set beside the
+// events found.
+struct LabelledEvent {
+  std::size_t file = 0;  // its index in Take::files
+  std::string context;   // "Left", "Right", "General"
+  std::string label;     // "Foot Strike", "Foot Off"
+  double time = 0.0;     // seconds since the capture's start, as the file gives it
+  // The take's 0-based frame nearest that time; none when it lies outside the take.
+  std::optional<std::size_t> frame;
+};
+
 struct Take {
   std::vector<std::string> files;  // as given, in order
   std::size_t frames = 0;
@@ -96,6 +107,7 @@ struct Take {
   // and reports then infer it from where the feet are.
   Eigen::Vector3d up = Eigen::Vector3d::Zero();
   std::vector<ForcePlate> force_plates;
+  std::vector<LabelledEvent> labelled_events;  // in file order
   // Every animation of its glTF and FBX files, in file order; empty for BVH and C3D.
   std::vector<Clip> clips;
   // The clip asked for when read (--clip: a name or a 1-based number); empty for the default.

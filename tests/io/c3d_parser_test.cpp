@@ -121,6 +121,27 @@ TEST(C3dParser, Type4ForcePlatesApplyTheirCalibrationMatrix) {
             (std::vector<std::vector<double>>{{0.0, 100.0}}));
 }
 
+TEST(C3dParser, LabelledEventsInMinutesAndSeconds) {
+  test::C3dSpec spec;
+  spec.labels = {"LHEE"};
+  spec.frames = {{0, 0, 0}, {1, 0, 0}};
+  spec.event_contexts = {"Left", "Right", "General"};
+  spec.event_labels = {"Foot Strike", "Foot Off", "Event"};
+  spec.event_times = {0.0, 1.25, 1.0, 2.5, 0.0, std::nan("")};
+  C3dFile f = parse_c3d(test::c3d_file(spec), "events.c3d");
+  ASSERT_EQ(f.events.size(), 2u);  // the third's time is no number
+  EXPECT_EQ(f.events[0].context, "Left");
+  EXPECT_EQ(f.events[0].label, "Foot Strike");
+  EXPECT_EQ(f.events[0].time, 1.25);
+  EXPECT_EQ(f.events[1].label, "Foot Off");
+  EXPECT_EQ(f.events[1].time, 62.5);
+  // EVENT:USED counts the events in use; a file without the group has none.
+  spec.event_used = 1;
+  EXPECT_EQ(parse_c3d(test::c3d_file(spec), "events.c3d").events.size(), 1u);
+  spec.event_times.clear();
+  EXPECT_TRUE(parse_c3d(test::c3d_file(spec), "events.c3d").events.empty());
+}
+
 TEST(C3dParser, MalformedFilesNameTheByteAndWhatWasExpected) {
   const std::string good = test::c3d_file(two_markers());
   const auto message = [](const std::string& bytes) {

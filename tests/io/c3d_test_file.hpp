@@ -2,7 +2,8 @@
 // A minimal C3D writer for tests: header, POINT parameters and point data, in Intel, DEC or
 // MIPS format, floating-point or integer. Analog data is `analog_words` words per frame: the
 // frame's `analog` values, or zeros; with `analog_channels`, the ANALOG group is written too,
-// and with `plate_type` one force plate on `plate_channels` (1-based).
+// with `plate_type` one force plate on `plate_channels` (1-based), and with `event_times` the
+// EVENT group.
 
 #include <cmath>
 #include <cstdint>
@@ -28,6 +29,13 @@ struct C3dSpec {
   int plate_type = 0;
   std::vector<int> plate_channels;
   std::vector<double> plate_calibration;  // FORCE_PLATFORM:CAL_MATRIX (6 x 6 x 1), when given
+  int first_frame = 1;                    // the header's first frame number
+  // The EVENT group, when `event_times` (minutes and seconds per event) is not empty;
+  // EVENT:USED is `event_used`, or the number of events when negative.
+  std::vector<std::string> event_contexts;
+  std::vector<std::string> event_labels;
+  std::vector<double> event_times;
+  int event_used = -1;
 };
 
 class C3dBytes {
@@ -164,6 +172,18 @@ inline std::string c3d_file(const C3dSpec& s) {
       c3d_parameter(p, group_id, "CAL_MATRIX", 4, {6, 6, 1}, d.bytes);
     }
   }
+  if (!s.event_times.empty()) {
+    group("EVENT");
+    const int n = static_cast<int>(s.event_times.size() / 2);
+    scalar16("USED", s.event_used < 0 ? n : s.event_used);
+    strings("CONTEXTS", s.event_contexts);
+    strings("LABELS", s.event_labels);
+    C3dBytes d(s.processor);
+    for (const double v : s.event_times) {
+      d.f32(v);
+    }
+    c3d_parameter(p, group_id, "TIMES", 4, {2, n}, d.bytes);
+  }
   p.u8(0), p.u8(0);  // end of the parameters
   p.pad_to_block();
   const std::size_t param_blocks = p.bytes.size() / 512;
@@ -174,8 +194,8 @@ inline std::string c3d_file(const C3dSpec& s) {
   h.u8(2), h.u8(0x50);
   h.i16(static_cast<int>(points));
   h.i16(static_cast<int>(s.analog_words));
-  h.i16(1);
-  h.i16(static_cast<int>(frames));
+  h.i16(s.first_frame);
+  h.i16(s.first_frame + static_cast<int>(frames) - 1);
   h.i16(0);
   h.f32(s.scale);
   h.i16(static_cast<int>(data_start));

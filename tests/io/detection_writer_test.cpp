@@ -100,6 +100,38 @@ TEST(DetectionWriter, JsonSummaryListsTheFootprintsOfEachFoot) {
   EXPECT_NE(text.str().find("2 (7 frames, 70.0 % of the take)"), std::string::npos) << text.str();
 }
 
+// A file's labelled foot strikes and offs beside the found ones: the nearest of the same
+// side and kind, in the JSON per event and in the text as one line.
+TEST(DetectionWriter, ReportsSetTheLabelledEventsBesideTheFoundOnes) {
+  Take take = markers();
+  take.objects[0].name = "LFOOT";
+  take.objects[1].name = "RHEE";  // a marker of no foot here: a foot needs foot or ankle
+  take.objects[1].prop = false;
+  // Left footprint 3-6: a strike at 3, an off at 6.
+  const std::vector<Constraint> constraints = {constraint(0, std::nullopt, 3, 6)};
+  take.labelled_events = {{0, "Left", "Foot Strike", 0.05, 5},
+                          {0, "Left", "Foot Off", 0.07, 7},
+                          {0, "Right", "Foot Strike", 0.02, 2},         // no right foot found
+                          {0, "General", "Event", 0.04, 4},             // no side: not matched
+                          {0, "Left", "Foot Off", 0.5, std::nullopt}};  // outside the take
+  std::ostringstream json, text;
+  write_detection_json(json, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
+  write_detection_text(text, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
+  const nlohmann::json l = nlohmann::json::parse(json.str())["summary"]["labelled_events"];
+  ASSERT_EQ(l.size(), 3u);
+  EXPECT_EQ(l[0]["label"], "Foot Strike");
+  EXPECT_EQ(l[0]["frame"], 5);
+  EXPECT_EQ(l[0]["found_frame"], 3);
+  EXPECT_EQ(l[0]["error_frames"], -2);
+  EXPECT_EQ(l[1]["found_frame"], 6);
+  EXPECT_EQ(l[1]["error_frames"], -1);
+  EXPECT_TRUE(l[2]["found_frame"].is_null());
+  EXPECT_NE(text.str().find("labelled   3 foot strikes and offs in the file: 2 within 20 ms of "
+                            "one found (mean 15 ms), 1 with none found"),
+            std::string::npos)
+      << text.str();
+}
+
 TEST(DetectionWriter, JsonCountsTheInterpolatedFramesOfEachConstraint) {
   const Take take = markers();
   const std::vector<Constraint> constraints = {

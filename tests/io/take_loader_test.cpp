@@ -131,6 +131,28 @@ TEST(TakeLoader, AnArticulatedObjectInItsOwnFileIsAPropBesideTheHands) {
   EXPECT_EQ(take.objects[6].parent, 5u);
 }
 
+// A C3D file's event times count from the capture's frame 1; the file's own frames are
+// numbered from its first frame (63 here): 0.66 s at 100 Hz is file frame 67, take frame 4.
+TEST(TakeLoader, C3dEventsLandOnTheTakesFrames) {
+  test::C3dSpec spec;
+  spec.labels = {"LHEE"};
+  for (int f = 0; f < 10; ++f) {
+    spec.frames.push_back({static_cast<double>(f), 0, 0});
+  }
+  spec.first_frame = 63;
+  spec.event_contexts = {"Left", "Right", "Left"};
+  spec.event_labels = {"Foot Strike", "Foot Off", "Foot Off"};
+  spec.event_times = {0.0, 0.66, 0.0, 0.62, 0.0, 0.80};
+  const TempFile trial(test::c3d_file(spec), "trial.c3d");
+  const Take take = load_take({trial.path()});
+  ASSERT_EQ(take.labelled_events.size(), 3u);
+  EXPECT_EQ(take.labelled_events[0].frame, 4u);
+  EXPECT_EQ(take.labelled_events[0].label, "Foot Strike");
+  EXPECT_EQ(take.labelled_events[1].frame, 0u);            // file frame 63
+  EXPECT_EQ(take.labelled_events[2].frame, std::nullopt);  // file frame 81: after the take
+  EXPECT_NEAR(take.labelled_events[0].time, 0.66, 1e-6);   // as the file gives it (float)
+}
+
 TEST(TakeLoader, C3dTakesAreInTheirPointUnits) {
   test::C3dSpec spec;
   spec.labels = {"LHEE", "LTOE"};

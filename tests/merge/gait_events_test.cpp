@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "io/gait_events_writer.hpp"
+#include "io/labelled_event_match.hpp"
 #include "io/report_summary.hpp"
 #include "io/take_loader.hpp"
 #include "merge/detect_constraints.hpp"
@@ -77,6 +78,20 @@ TEST(GaitEvents, FootStrikesAndFootOffsBoundTheFeetsConstraints) {
   }
   // Within 80 ms each and 30 ms on average, at 100 Hz.
   EXPECT_LE(worst, 8);
+  // The reports' own matching (labelled_event_match.hpp) finds the same: every labelled foot
+  // strike and off (not the General one) with an error the loop above found.
+  ASSERT_EQ(take.labelled_events.size(), events.size() + 1);
+  const std::vector<LabelledEventMatch> matches = match_labelled_events(take, found);
+  ASSERT_EQ(matches.size(), events.size());
+  long matched_total = 0;
+  for (const LabelledEventMatch& m : matches) {
+    ASSERT_TRUE(m.found);
+    const long error =
+        static_cast<long>(*m.found) - static_cast<long>(*take.labelled_events[m.labelled].frame);
+    EXPECT_LE(std::labs(error), 8);
+    matched_total += std::labs(error);
+  }
+  EXPECT_EQ(matched_total, total);
   EXPECT_LE(static_cast<double>(total) / static_cast<double>(events.size()), 3.0);
 
   // The force plate, a second and independent signal: while it is loaded, one foot is in

@@ -1,0 +1,50 @@
+#include "io/labelled_event_match.hpp"
+
+#include <cstdlib>
+#include <string>
+
+#include "io/report_summary.hpp"
+#include "kernel/ascii.hpp"
+
+namespace stillpoint {
+
+std::optional<bool> labelled_strike(const LabelledEvent& e) {
+  const std::string label = ascii_lower(e.label);
+  if (label.find("strike") != std::string::npos) {
+    return true;
+  }
+  if (label.find("off") != std::string::npos) {
+    return false;
+  }
+  return std::nullopt;
+}
+
+std::vector<LabelledEventMatch> match_labelled_events(const Take& take,
+                                                      const std::vector<GaitEvent>& found) {
+  std::vector<LabelledEventMatch> out;
+  for (std::size_t k = 0; k < take.labelled_events.size(); ++k) {
+    const LabelledEvent& e = take.labelled_events[k];
+    const std::string context = ascii_lower(e.context);
+    const char side = context == "left" ? 'L' : context == "right" ? 'R' : 0;
+    const std::optional<bool> strike = labelled_strike(e);
+    if (side == 0 || !strike || !e.frame) {
+      continue;
+    }
+    LabelledEventMatch m{k, std::nullopt};
+    for (const GaitEvent& g : found) {
+      if (g.strike != *strike || name_side(g.foot) != side) {
+        continue;
+      }
+      const auto distance = [&](std::size_t f) {
+        return f > *e.frame ? f - *e.frame : *e.frame - f;
+      };
+      if (!m.found || distance(g.frame) < distance(*m.found)) {
+        m.found = g.frame;
+      }
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
+}  // namespace stillpoint
