@@ -290,31 +290,7 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
   const std::vector<LabelledEventMatch> matches =
       match_labelled_events(take, gait_events(s.feet, take.frames));
   if (!matches.empty()) {
-    std::size_t none = 0;
-    double worst = 0.0, total = 0.0;
-    for (const LabelledEventMatch& m : matches) {
-      if (!m.found) {
-        ++none;
-        continue;
-      }
-      const std::size_t at = *take.labelled_events[m.labelled].frame;
-      const double ms =
-          1000.0 * static_cast<double>(*m.found > at ? *m.found - at : at - *m.found) / take.fps;
-      worst = std::max(worst, ms);
-      total += ms;
-    }
-    const std::size_t found = matches.size() - none;
-    std::snprintf(line, sizeof line,
-                  "labelled   %zu foot strikes and offs in the file: ", matches.size());
-    out << line;
-    if (found == 0) {
-      out << "none found of their foot and kind\n";
-    } else {
-      std::snprintf(line, sizeof line, " within %.0f ms of one found (mean %.0f ms)", worst,
-                    total / static_cast<double>(found));
-      out << (none > 0 ? std::to_string(found) : std::string("each")) << line;
-      out << (none > 0 ? ", " + std::to_string(none) + " with none found" : std::string()) << '\n';
-    }
+    out << "labelled   " << describe_matches(take, matches) << '\n';
   }
   for (const PropSummary& p : s.props) {
     if (p.held_examined) {

@@ -1,6 +1,8 @@
 #include "io/html_report_writer.hpp"
 #include "io/clip_listing.hpp"
 #include "io/file_cut_note.hpp"
+#include "io/labelled_event_match.hpp"
+#include "kernel/ascii.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -212,6 +214,21 @@ void foot_charts(std::ostream& out, const Take& take, const std::vector<Constrai
     };
     polyline(h, h0, hr, "height");
     polyline(v, 0.0, 2.0, "speed");
+    // The file's labelled strikes and offs of this foot's side (a C3D file's EVENT group).
+    const char side = name_side(foot.foot);
+    for (const LabelledEvent& e : take.labelled_events) {
+      const std::string context = ascii_lower(e.context);
+      const std::optional<bool> strike = labelled_strike(e);
+      if (side == 0 || !e.frame || !strike || context != (side == 'L' ? "left" : "right")) {
+        continue;
+      }
+      const double x = label + static_cast<double>(*e.frame) * x_per_frame;
+      out << "<line class=\"" << (*strike ? "strike" : "off") << "\" x1=\"" << num(x, 6)
+          << "\" x2=\"" << num(x, 6) << "\" y1=\"0\" y2=\"" << height << "\"><title>"
+          << escape(e.context + " " + e.label + " (labelled in the file), frame " +
+                    std::to_string(*e.frame))
+          << "</title></line>\n";
+    }
     out << "</svg>\n";
   }
 }
@@ -239,7 +256,10 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
          "rect.c:hover,g.w:hover{opacity:.6}h3{font-size:13px;margin:10px 0 2px}"
          ".foot{background:#fff;border:1px solid #e2e8f0}.band{fill:#bee3f8}"
          "polyline{fill:none;stroke-width:1.5}.height{stroke:#2d3748}.speed{stroke:#e53e3e}"
+         ".strike{stroke:#2f855a;stroke-width:2}.off{stroke:#805ad5;stroke-width:2;"
+         "stroke-dasharray:4 3}"
          ".k-height{background:#2d3748}.k-speed{background:#e53e3e}.k-band{background:#bee3f8}"
+         ".k-strike{background:#2f855a}.k-off{background:#805ad5}"
          "\n</style></head>\n<body>\n"
       << "<h1>stillpoint: " << escape(title) << "</h1>\n";
   out << "<h2>Take and settings</h2>\n<table id=\"settings\">\n"
@@ -278,6 +298,12 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
     out << "<tr><th>footprints " << escape(f.foot) << "</th><td>" << f.footprints << " ("
         << f.frames << " frames)</td></tr>\n";
   }
+  const std::vector<LabelledEventMatch> matches =
+      match_labelled_events(take, gait_events(s.feet, take.frames));
+  if (!matches.empty()) {
+    out << "<tr><th>labelled events</th><td>" << escape(describe_matches(take, matches))
+        << "</td></tr>\n";
+  }
   for (const PropSummary& p : s.props) {
     out << "<tr><th>prop " << escape(p.prop) << "</th><td>moves on " << p.moving_frames
         << " frames, ";
@@ -299,7 +325,12 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
   if (!s.feet.empty()) {
     out << "<h2>Feet</h2>\n<p class=\"key\"><span class=\"k-height\"></span>height above "
            "its lowest<span class=\"k-speed\"></span>speed, 0 to 2 m/s<span "
-           "class=\"k-band\"></span>covered by a constraint against the world</p>\n";
+           "class=\"k-band\"></span>covered by a constraint against the world";
+    if (!take.labelled_events.empty()) {
+      out << "<span class=\"k-strike\"></span>foot strike and <span class=\"k-off\"></span>foot "
+             "off labelled in the file";
+    }
+    out << "</p>\n";
     foot_charts(out, take, constraints, s);
   }
   // Records how many elements have a visible box: lets a headless browser test tell a

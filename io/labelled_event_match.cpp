@@ -1,5 +1,7 @@
 #include "io/labelled_event_match.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -43,6 +45,35 @@ std::vector<LabelledEventMatch> match_labelled_events(const Take& take,
       }
     }
     out.push_back(m);
+  }
+  return out;
+}
+
+std::string describe_matches(const Take& take, const std::vector<LabelledEventMatch>& matches) {
+  std::size_t none = 0;
+  double worst = 0.0, total = 0.0;
+  for (const LabelledEventMatch& m : matches) {
+    if (!m.found) {
+      ++none;
+      continue;
+    }
+    const std::size_t at = *take.labelled_events[m.labelled].frame;
+    const double ms =
+        1000.0 * static_cast<double>(*m.found > at ? *m.found - at : at - *m.found) / take.fps;
+    worst = std::max(worst, ms);
+    total += ms;
+  }
+  const std::size_t found = matches.size() - none;
+  std::string out = std::to_string(matches.size()) + " foot strikes and offs in the file: ";
+  if (found == 0) {
+    return out + "none found of their foot and kind";
+  }
+  char line[96];
+  std::snprintf(line, sizeof line, " within %.0f ms of one found (mean %.0f ms)", worst,
+                total / static_cast<double>(found));
+  out += (none > 0 ? std::to_string(found) : std::string("each")) + line;
+  if (none > 0) {
+    out += ", " + std::to_string(none) + " with none found";
   }
   return out;
 }

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "io/gait_events_writer.hpp"
@@ -23,6 +24,11 @@ struct LabelledEventMatch {
 // in file order. A found event's side is its foot's (name_side).
 std::vector<LabelledEventMatch> match_labelled_events(const Take& take,
                                                       const std::vector<GaitEvent>& found);
+
+// "17 foot strikes and offs in the file: each within 70 ms of one found (mean 22 ms)", or
+// "...: 15 within ..., 2 with none found", or "...: none found of their foot and kind": what
+// the reports say of `matches` (not empty).
+std::string describe_matches(const Take& take, const std::vector<LabelledEventMatch>& matches);
 
 // Whether a label names a foot strike (true) or a foot off (false); none for another event.
 std::optional<bool> labelled_strike(const LabelledEvent& e);

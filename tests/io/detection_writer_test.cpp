@@ -114,9 +114,14 @@ TEST(DetectionWriter, ReportsSetTheLabelledEventsBesideTheFoundOnes) {
                           {0, "Right", "Foot Strike", 0.02, 2},         // no right foot found
                           {0, "General", "Event", 0.04, 4},             // no side: not matched
                           {0, "Left", "Foot Off", 0.5, std::nullopt}};  // outside the take
-  std::ostringstream json, text;
+  std::ostringstream json, text, html;
   write_detection_json(json, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
   write_detection_text(text, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
+  write_html_report(html, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
+  // The HTML says it too, and marks the left foot's two labelled events on its chart.
+  EXPECT_NE(html.str().find("<th>labelled events</th><td>3 foot strikes"), std::string::npos);
+  EXPECT_NE(html.str().find("<line class=\"strike\""), std::string::npos);
+  EXPECT_NE(html.str().find("<line class=\"off\""), std::string::npos);
   const nlohmann::json l = nlohmann::json::parse(json.str())["summary"]["labelled_events"];
   ASSERT_EQ(l.size(), 3u);
   EXPECT_EQ(l[0]["label"], "Foot Strike");
