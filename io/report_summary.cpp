@@ -2,7 +2,9 @@
 #include "kernel/ascii.hpp"
 
 #include <algorithm>
+#include <map>
 #include <optional>
+#include <set>
 
 namespace stillpoint {
 namespace {
@@ -54,32 +56,89 @@ char name_side(const std::string& name) {
   return side_prefix(subject_and_label(name).second).second;
 }
 
-std::vector<std::size_t> foot_parts(const Take& take, std::size_t foot) {
-  const auto [subject, label] = subject_and_label(take.objects[foot].name);
-  const auto [length, side] = side_prefix(label);
+namespace {
+
+std::vector<char> objects_with_children(const Take& take) {
   std::vector<char> has_children(take.objects.size(), 0);
   for (const Object& o : take.objects) {
     if (o.parent) {
       has_children[*o.parent] = 1;
     }
   }
+  return has_children;
+}
+
+// Whether object i is a foot marker or segment of `side` of `subject` (foot_parts): without
+// parent or children, no prop, no foot of its own.
+bool is_side_foot_marker(const Take& take, std::size_t i, const std::vector<char>& has_children,
+                         const std::string& subject, char side) {
+  const Object& o = take.objects[i];
+  if (o.parent || has_children[i] || o.prop || is_foot_top(o.name)) {
+    return false;
+  }
+  const auto [s, l] = subject_and_label(o.name);
+  const auto [n, m] = side_prefix(l);
+  return s == subject && n > 0 && m == side && is_foot_marker_code(l.substr(n));
+}
+
+}  // namespace
+
+std::vector<std::size_t> foot_parts(const Take& take, std::size_t foot) {
+  const auto [subject, label] = subject_and_label(take.objects[foot].name);
+  const char side = side_prefix(label).second;
+  const std::vector<char> has_children = objects_with_children(take);
   std::vector<std::size_t> parts;
   for (std::size_t i = 0; i < take.objects.size(); ++i) {
-    if (is_under(take, i, foot)) {
-      parts.push_back(i);
-      continue;
-    }
-    const Object& o = take.objects[i];
-    if (length == 0 || o.parent || has_children[i] || o.prop) {
-      continue;
-    }
-    const auto [s, l] = subject_and_label(o.name);
-    const auto [n, m] = side_prefix(l);
-    if (s == subject && n > 0 && m == side && is_foot_marker_code(l.substr(n))) {
+    if (is_under(take, i, foot) ||
+        (side != 0 && is_side_foot_marker(take, i, has_children, subject, side))) {
       parts.push_back(i);
     }
   }
   return parts;
+}
+
+std::vector<FootSummary> feet_of(const Take& take) {
+  std::vector<FootSummary> feet;
+  std::set<std::pair<std::string, char>> sided;  // the subjects' sides with a foot segment
+  for (std::size_t f = 0; f < take.objects.size(); ++f) {
+    const Object& o = take.objects[f];
+    if (!is_foot_top(o.name) || (o.parent && is_foot_top(take.objects[*o.parent].name))) {
+      continue;
+    }
+    FootSummary foot;
+    foot.foot = o.name;
+    foot.object = f;
+    foot.parts = foot_parts(take, f);
+    feet.push_back(std::move(foot));
+    const auto [subject, label] = subject_and_label(o.name);
+    sided.insert({subject, side_prefix(label).second});
+  }
+  // Foot markers of a side that no foot segment names: a foot of their own.
+  const std::vector<char> has_children = objects_with_children(take);
+  std::map<std::pair<std::string, char>, std::vector<std::size_t>> markers;
+  std::vector<std::pair<std::string, char>> order;
+  for (std::size_t i = 0; i < take.objects.size(); ++i) {
+    const auto [subject, label] = subject_and_label(take.objects[i].name);
+    const std::pair<std::string, char> key{subject, side_prefix(label).second};
+    if (key.second == 0 || sided.count(key) != 0 ||
+        !is_side_foot_marker(take, i, has_children, key.first, key.second)) {
+      continue;
+    }
+    std::vector<std::size_t>& parts = markers[key];
+    if (parts.empty()) {
+      order.push_back(key);
+    }
+    parts.push_back(i);
+  }
+  for (const auto& key : order) {
+    FootSummary foot;
+    foot.foot = (key.first.empty() ? std::string() : key.first + ":") +
+                (key.second == 'L' ? "left foot" : "right foot");
+    foot.parts = markers[key];
+    foot.object = foot.parts.front();
+    feet.push_back(std::move(foot));
+  }
+  return feet;
 }
 
 bool is_foot_name(const std::string& name) {
@@ -136,12 +195,7 @@ ReportSummary summarize(const Take& take, const std::vector<Constraint>& constra
      : c.kind == ConstraintKind::line ? s.line
                                       : s.point)++;
   }
-  for (std::size_t f = 0; f < take.objects.size(); ++f) {
-    const Object& o = take.objects[f];
-    if (!is_foot_top(o.name) || (o.parent && is_foot_top(take.objects[*o.parent].name))) {
-      continue;
-    }
-    FootSummary foot{o.name, f, 0, 0, {}, foot_parts(take, f)};
+  for (FootSummary& foot : feet_of(take)) {
     std::vector<char> part(take.objects.size(), 0);
     for (const std::size_t i : foot.parts) {
       part[i] = 1;
@@ -164,7 +218,7 @@ ReportSummary summarize(const Take& take, const std::vector<Constraint>& constra
       }
     }
     foot.footprints = foot.prints.size();
-    s.feet.push_back(foot);
+    s.feet.push_back(std::move(foot));
   }
   for (std::size_t p = 0; p < take.objects.size(); ++p) {
     if (!take.objects[p].prop) {

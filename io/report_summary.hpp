@@ -12,8 +12,9 @@
 namespace stillpoint {
 
 struct FootSummary {
-  std::string foot;            // the foot's top segment (a name with "foot" or "ankle")
-  std::size_t object = 0;      // its index in Take::objects
+  std::string foot;            // the foot's top segment (a name with "foot" or "ankle"), or
+                               // "left foot" / "right foot" for markers alone (feet_of)
+  std::size_t object = 0;      // its index in Take::objects (the first marker's)
   std::size_t footprints = 0;  // groups of overlapping world constraints on its segments
   std::size_t frames = 0;      // frames covered by them
   // Each footprint's first and last frame, in frame order.
@@ -41,9 +42,8 @@ struct ReportSummary {
   std::vector<PropSummary> props;  // in take order
 };
 
-// Feet are the objects whose name contains "foot" or "ankle" (any case) and whose parent's
-// does not; a foot's parts are foot_parts. A footprint is a maximal run of frames covered by
-// world constraints on its parts. Props are the
+// Feet are feet_of(take). A footprint is a maximal run of frames covered by world
+// constraints on a foot's parts. Props are the
 // objects marked prop; `prop_examined_with_holder` (per object, empty: all) says which were
 // examined against an object that is no prop.
 ReportSummary summarize(const Take& take, const std::vector<Constraint>& constraints,
@@ -64,6 +64,14 @@ std::vector<std::size_t> foot_parts(const Take& take, std::size_t foot);
 // The side a name gives after its subject ("LFOOT_CGM_2.4", "Daphnee:RHEE", "RightFoot": L
 // or R then a capital, or Left or Right in any case): 'L', 'R', or 0 for none.
 char name_side(const std::string& name);
+
+// The feet of a take, without their footprints: the objects whose name contains "foot" or
+// "ankle" (any case) and whose parent's does not, with foot_parts, in take order; then, per
+// subject and side for which no such foot has the side in its name, the side's foot markers
+// and segments (as foot_parts finds them) as one foot named "left foot" or "right foot"
+// (after "subject:" when they have one), its object the first of them: a C3D file of
+// markers only (LHEE, LTOE, LMT5...).
+std::vector<FootSummary> feet_of(const Take& take);
 
 // Whether object i is `ancestor` or lies under it.
 bool is_under(const Take& take, std::size_t i, std::size_t ancestor);

@@ -84,11 +84,34 @@ TEST(FootParts, FootprintsJoinTheConstraintsOfEveryPart) {
                                    test::constraint(3, std::nullopt, 0, 99),  // the other foot's
                                    test::constraint(1, 2, 5, 95)};            // not the world
   const ReportSummary s = summarize(take, cs);
-  ASSERT_EQ(s.feet.size(), 1u);
+  ASSERT_EQ(s.feet.size(), 2u);
   EXPECT_EQ(s.feet[0].footprints, 2u);
   EXPECT_EQ(s.feet[0].frames, 41u + 11u);
   EXPECT_EQ(s.feet[0].prints,
             (std::vector<std::pair<std::size_t, std::size_t>>{{10, 50}, {70, 80}}));
+  // The right side has no foot segment: its heel marker is a foot of its own.
+  EXPECT_EQ(s.feet[1].foot, "right foot");
+  EXPECT_EQ(s.feet[1].object, 3u);
+  EXPECT_EQ(s.feet[1].prints, (std::vector<std::pair<std::size_t, std::size_t>>{{0, 99}}));
+}
+
+TEST(FootParts, MarkersAloneMakeAFootPerSubjectAndSide) {
+  const Take take = named({{"Ann:LHEE", std::nullopt},
+                           {"Ann:RTOE", std::nullopt},
+                           {"Ann:LTOE", std::nullopt},
+                           {"Ann:LKNE", std::nullopt},
+                           {"Bob:LHEE", std::nullopt},
+                           {"Bob:LFOOT", std::nullopt}});  // Bob's left foot segment
+  const std::vector<FootSummary> feet = feet_of(take);
+  ASSERT_EQ(feet.size(), 3u);
+  EXPECT_EQ(feet[0].foot, "Bob:LFOOT");  // segments first
+  EXPECT_EQ(names(take, feet[0].parts), (std::vector<std::string>{"Bob:LHEE", "Bob:LFOOT"}));
+  EXPECT_EQ(feet[1].foot, "Ann:left foot");
+  EXPECT_EQ(names(take, feet[1].parts), (std::vector<std::string>{"Ann:LHEE", "Ann:LTOE"}));
+  EXPECT_EQ(feet[1].object, 0u);
+  EXPECT_EQ(feet[2].foot, "Ann:right foot");
+  EXPECT_EQ(name_side(feet[1].foot), 'L');
+  EXPECT_EQ(name_side(feet[2].foot), 'R');
 }
 
 }  // namespace

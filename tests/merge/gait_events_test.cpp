@@ -114,5 +114,47 @@ TEST(GaitEvents, FootStrikesAndFootOffsBoundTheFeetsConstraints) {
   EXPECT_TRUE(matched);
 }
 
+// The same walk with its markers alone, as a lab without the model's outputs has it: the
+// heel, toe, metatarsal and ankle markers of each side make that side's foot (feet_of).
+TEST(GaitEvents, MarkersAloneGiveTheLabelledEvents) {
+  STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
+  Take take = load_take({dir + "/c3dorg_pyCGM2_CGM24_Walking01_events.c3d"});
+  const auto segment = [](const Object& o) {
+    for (const char* s : {"PEL", "LFE", "LTI", "LFO", "LTO", "RFE", "RTI", "RFO", "RTO"}) {
+      if (o.name == s) {
+        return true;
+      }
+    }
+    return o.name.find("_CGM") != std::string::npos;
+  };
+  take.objects.erase(std::remove_if(take.objects.begin(), take.objects.end(), segment),
+                     take.objects.end());
+  ASSERT_EQ(take.objects.size(), 28u);  // the markers
+  DetectionSettings settings;
+  settings.references = {"world"};
+  const Detection d = detect_constraints(take, settings);
+  const ReportSummary summary = summarize(take, d.constraints);
+  ASSERT_EQ(summary.feet.size(), 2u);
+  EXPECT_EQ(summary.feet[0].foot, "left foot");
+  EXPECT_EQ(summary.feet[1].foot, "right foot");
+  const std::vector<LabelledEventMatch> matches =
+      match_labelled_events(take, gait_events(summary.feet, take.frames));
+  ASSERT_EQ(matches.size(), 17u);
+  long worst = 0, total = 0;
+  for (const LabelledEventMatch& m : matches) {
+    ASSERT_TRUE(m.found);
+    const LabelledEvent& e = take.labelled_events[m.labelled];
+    const long error = static_cast<long>(*m.found) - static_cast<long>(*e.frame);
+    std::printf("%s %s at frame %zu: found %+ld frames\n", e.context.c_str(), e.label.c_str(),
+                *e.frame, error);
+    worst = std::max(worst, std::labs(error));
+    total += std::labs(error);
+  }
+  // Within 100 ms each and 35 ms on average (measured: 90 and 29 ms; the markers come to
+  // rest a little after the foot strikes, the left heel's 50 to 90 ms after).
+  EXPECT_LE(worst, 10);
+  EXPECT_LE(static_cast<double>(total) / static_cast<double>(matches.size()), 3.5);
+}
+
 }  // namespace
 }  // namespace stillpoint
