@@ -428,6 +428,22 @@ std::vector<Object> c3d_objects(const C3dFile& file, std::size_t file_index,
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return parts[a].members.front() < parts[b].members.front();
   });
+  // A subject of one or two markers that keep their distance (c3d_objects.hpp): a prop when
+  // at least three markers of other parts are no cluster's.
+  const auto small_subject = [&](const Part& part) {
+    const std::vector<std::size_t>& m = part.members;
+    if (!part.named_group || m.size() > 2 ||
+        file.labels[m.front()].find(':') == std::string::npos) {
+      return false;
+    }
+    if (m.size() == 1) {
+      return true;
+    }
+    const std::optional<double> spread = distance_spread(file, m[0], m[1]);
+    return spread && *spread <= spread_limit;
+  };
+  std::vector<std::size_t> small;  // objects of small subjects, indices into `out`
+  std::size_t body_markers = 0;    // other markers that are no cluster's
   std::vector<Object> out;
   const auto add = [&](Object o, const std::string& name) {
     o.name = name;
@@ -457,11 +473,17 @@ std::vector<Object> c3d_objects(const C3dFile& file, std::size_t file_index,
         members = loose;
       }
     }
+    const bool candidate = small_subject(part);
     for (const std::size_t m : members) {
       Object o;
       const std::vector<Eigen::Vector3d> track = filled_track(file, m, &o.filled);
       if (track.empty()) {
         continue;
+      }
+      if (candidate) {
+        small.push_back(out.size());
+      } else {
+        ++body_markers;
       }
       o.world.resize(file.frames);
       for (std::size_t f = 0; f < file.frames; ++f) {
@@ -470,7 +492,13 @@ std::vector<Object> c3d_objects(const C3dFile& file, std::size_t file_index,
       add(std::move(o), file.labels[m]);
     }
   }
-  // Markers and their clusters are no hierarchy: the clusters are the props.
+  if (body_markers >= 3) {
+    for (const std::size_t k : small) {
+      out[k].prop = true;
+    }
+  }
+  // Markers and their clusters are no hierarchy: the clusters (and small subjects) are the
+  // props.
   for (Object& o : out) {
     o.prop_from_file = true;
   }

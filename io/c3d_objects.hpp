@@ -23,9 +23,13 @@ constexpr double kRigidClusterSpread = 0.005;
 //   others do, and the loose ones are markers of their own): its pose is the
 //   least-squares rigid motion (Kabsch) of its markers from their positions on the first
 //   frame where all are seen, its origin their centroid there, its zone their positions;
-// - every other marker is an object of its own, not a prop, without orientation (identity
-//   rotation: its stillness is that of a point, reported as rigid against the world) and
-//   with the marker as its zone.
+// - every other marker is an object of its own without orientation (identity rotation: its
+//   stillness is that of a point, reported as rigid against the world) and with the marker
+//   as its zone; a prop when its subject (the label before a colon) has one or two markers
+//   (two that keep their distance within kRigidClusterSpread) and at least three markers of
+//   the file's other subjects are no cluster's (a person): a ball tracked beside the person
+//   ("Ball:Ball1"), held when its point stays still in a hand segment's frame (a point
+//   constraint); not a prop otherwise.
 // Points the file lists as model outputs (C3dFile::derived) and markers never seen are left
 // out. Frames where a marker is not seen are filled by linear interpolation between the
 // frames where it is (held before the first and after the last); a cluster's pose on a frame

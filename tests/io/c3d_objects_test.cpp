@@ -95,6 +95,37 @@ TEST(C3dObjects, RigidClustersSegmentsAndMarkers) {
   }
 }
 
+// A subject of one or two markers beside a person (markers on skin) is a prop: a ball, a
+// bat; beside nothing but a cluster, or two that do not keep their distance, it is not.
+TEST(C3dObjects, SmallSubjectsBesideAPersonAreProps) {
+  C3dFile f;
+  f.labels = {"P:HEAD",  "P:WRIST",  "P:ELBOW", "Ball:Ball",
+              "Bat:Top", "Bat:Knob", "Rope:A",  "Rope:B"};
+  f.frames = 20;
+  f.rate = 100.0;
+  f.units = "mm";
+  for (std::size_t i = 0; i < f.frames; ++i) {
+    const double t = static_cast<double>(i);
+    const double elbow = 300.0 + 5.0 * t;  // the arm folds: no fixed distance
+    const std::vector<Eigen::Vector3d> p{
+        {0, 0, 1700}, {10 * t, 0, 1000}, {10 * t, elbow, 1000}, {10 * t, 50, 1000}, {t, 0, 0},
+        {t, 0, 800},  {0, 0, 0},         {0, 10 * t, 0}};
+    for (const Eigen::Vector3d& x : p) {
+      for (int c = 0; c < 3; ++c) {
+        f.positions.push_back(x[c]);
+      }
+    }
+  }
+  const std::vector<Object> objects = c3d_objects(f, 0, 0.001);
+  ASSERT_EQ(objects.size(), 8u);
+  for (const Object& o : objects) {
+    const bool prop = o.name == "Ball:Ball" || o.name.rfind("Bat:", 0) == 0;
+    EXPECT_EQ(o.prop, prop) << o.name;
+  }
+  // Beside a cluster alone, a one-marker subject is no prop (RigidClustersSegmentsAndMarkers:
+  // Sub:WRIST beside the box).
+}
+
 TEST(C3dObjects, MarkersOnSkinAreNoCluster) {
   C3dFile file = scene(6);
   // Markers b and d slide 20 mm from the others, each its own way: half the group moves, so

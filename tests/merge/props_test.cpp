@@ -9,7 +9,9 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
+#include "io/c3d_test_file.hpp"
 #include "io/take_loader.hpp"
 #include "merge/detect_constraints.hpp"
 #include "test_support.hpp"
@@ -164,6 +166,66 @@ TEST(Props, ABallInsideTheSkeletonsHierarchyIsAProp) {
             c.start == 0 && c.end + 1 >= 120 && c.end < 125;
   }
   EXPECT_TRUE(held) << "the hand holds the ball for its first second";
+}
+
+// A C3D file of a hand segment (Plug-in Gait's origin and axis points), three skin markers
+// of the person, and a ball of one marker ("Ball:Ball"), held 5 cm from the hand's origin
+// in its frame for frames 0-59 while the hand moves and turns, then thrown. The one-marker
+// subject is a prop (c3d_objects.hpp), and the hand holds it: a point constraint, the ball's
+// centre still in the hand's frame, over the frames it is held.
+TEST(Props, AOneMarkerBallIsHeldInAHandSegment) {
+  test::C3dSpec spec;
+  spec.labels = {"P:HEAD", "P:SHO", "P:HIP", "RHNO", "RHNA", "RHNL", "RHNP", "Ball:Ball"};
+  const std::size_t frames = 100, release = 60;
+  Eigen::Vector3d ball, velocity;
+  for (std::size_t i = 0; i < frames; ++i) {
+    const double t = static_cast<double>(i);
+    const Eigen::Matrix3d r = (Eigen::AngleAxisd(0.03 * t, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(0.02 * t, Eigen::Vector3d::UnitX()))
+                                  .matrix();
+    const Eigen::Vector3d o(1000.0 + 10.0 * t, 500.0, 1000.0 + 2.0 * t);
+    if (i < release) {
+      const Eigen::Vector3d held = o + r * Eigen::Vector3d(50, 20, 0);
+      velocity = (held - ball) * 100.0;  // mm/s, at 100 Hz
+      ball = held;
+    } else {
+      velocity += Eigen::Vector3d(0, 0, -9810.0) / 100.0;
+      ball += velocity / 100.0;
+    }
+    const std::vector<Eigen::Vector3d> points{{20.0 * std::sin(0.1 * t), 0, 1700},
+                                              {200, 10.0 * t, 1400},
+                                              {0, -5.0 * t, 1000},
+                                              o,
+                                              o + r * Eigen::Vector3d(100, 0, 0),
+                                              o + r * Eigen::Vector3d(0, 100, 0),
+                                              o + r * Eigen::Vector3d(0, 0, 100),
+                                              ball};
+    std::vector<double> row;
+    for (const Eigen::Vector3d& x : points) {
+      row.insert(row.end(), {x.x(), x.y(), x.z()});
+    }
+    spec.frames.push_back(row);
+  }
+  const test::TempFile file(test::c3d_file(spec), "ball.c3d");
+  const Take take = load_take({file.path()});
+  const std::size_t b = *find_object(take, "Ball:Ball");
+  const std::size_t hand = *find_object(take, "RHN");
+  EXPECT_TRUE(take.objects[b].prop);
+  const Detection d = detect_constraints(take, DetectionSettings{});
+  std::size_t held = 0;
+  std::vector<bool> covered(frames, false);
+  for (const Constraint& c : d.constraints) {
+    const bool pair =
+        (c.object == hand && c.reference == b) || (c.object == b && c.reference == hand);
+    for (std::size_t f = c.start; pair && f <= c.end; ++f) {
+      covered[f] = true;
+    }
+  }
+  for (std::size_t f = 0; f < frames; ++f) {
+    held += covered[f] && f < release;
+    EXPECT_FALSE(covered[f] && f > release + 1) << f;  // not in flight
+  }
+  EXPECT_GE(held, release - 2);
 }
 
 TEST(Props, ManipNetMugIsHeldWheneverItMoves) {
