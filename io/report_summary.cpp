@@ -53,7 +53,17 @@ bool is_foot_marker_code(const std::string& code) {
 }  // namespace
 
 char name_side(const std::string& name) {
-  return side_prefix(subject_and_label(name).second).second;
+  const std::string label = subject_and_label(name).second;
+  if (const char side = side_prefix(label).second) {
+    return side;
+  }
+  // A side after a separator at the end: "Foot_L", "foot.l", "calcn_r".
+  const std::size_t n = label.size();
+  if (n >= 3 && (label[n - 2] == '_' || label[n - 2] == '.' || label[n - 2] == '-')) {
+    const char c = label[n - 1];
+    return c == 'L' || c == 'l' ? 'L' : c == 'R' || c == 'r' ? 'R' : 0;
+  }
+  return 0;
 }
 
 namespace {
@@ -84,8 +94,8 @@ bool is_side_foot_marker(const Take& take, std::size_t i, const std::vector<char
 }  // namespace
 
 std::vector<std::size_t> foot_parts(const Take& take, std::size_t foot) {
-  const auto [subject, label] = subject_and_label(take.objects[foot].name);
-  const char side = side_prefix(label).second;
+  const std::string subject = subject_and_label(take.objects[foot].name).first;
+  const char side = name_side(take.objects[foot].name);
   const std::vector<char> has_children = objects_with_children(take);
   std::vector<std::size_t> parts;
   for (std::size_t i = 0; i < take.objects.size(); ++i) {
@@ -110,8 +120,7 @@ std::vector<FootSummary> feet_of(const Take& take) {
     foot.object = f;
     foot.parts = foot_parts(take, f);
     feet.push_back(std::move(foot));
-    const auto [subject, label] = subject_and_label(o.name);
-    sided.insert({subject, side_prefix(label).second});
+    sided.insert({subject_and_label(o.name).first, name_side(o.name)});
   }
   // Foot markers of a side that no foot segment names: a foot of their own.
   const std::vector<char> has_children = objects_with_children(take);

@@ -53,16 +53,16 @@ ReportSummary summarize(const Take& take, const std::vector<Constraint>& constra
 bool is_foot_name(const std::string& name);
 
 // The parts of foot `foot` (an object index): it and everything under it (toes); and, for a
-// foot named with its side ("LFOOT_CGM_2.4", "RightFoot": L or R then a capital, or Left or
-// Right), the objects without parent or children, and no props, of the same subject (the label
-// before a colon) named with that side and a foot marker or segment of the gait-lab marker sets
-// (Plug-in Gait, CGM): HEE, HEEL, CAL, TOE, ANK, FMH, VMH, MT1, MT2, MT5, FO, TO, or any name
-// with TOE ("LTOES_CGM_2.4O"): a C3D file's markers and model segments, which have no
-// hierarchy. In take order.
+// foot named with its side (name_side: "LFOOT_CGM_2.4", "RightFoot", "Foot_L"), the objects without
+// parent or children, and no props, of the same subject (the label before a colon) named with that
+// side and a foot marker or segment of the gait-lab marker sets (Plug-in Gait, CGM): HEE, HEEL,
+// CAL, TOE, ANK, FMH, VMH, MT1, MT2, MT5, FO, TO, or any name with TOE ("LTOES_CGM_2.4O"): a C3D
+// file's markers and model segments, which have no hierarchy. In take order.
 std::vector<std::size_t> foot_parts(const Take& take, std::size_t foot);
 
 // The side a name gives after its subject ("LFOOT_CGM_2.4", "Daphnee:RHEE", "RightFoot": L
-// or R then a capital, or Left or Right in any case): 'L', 'R', or 0 for none.
+// or R then a capital, or Left or Right in any case; else "Foot_L", "foot.l", "calcn_r": L
+// or R in any case after a final '_', '.' or '-'): 'L', 'R', or 0 for none.
 char name_side(const std::string& name);
 
 // The feet of a take, without their footprints: the objects whose name contains "foot" or

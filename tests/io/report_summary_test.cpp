@@ -72,6 +72,23 @@ TEST(FootParts, AMarkerTakesFootHoldsItsSidesFootMarkersAndSegments) {
   EXPECT_EQ(names(plain, foot_parts(plain, 0)), (std::vector<std::string>{"foot"}));
 }
 
+TEST(FootParts, NamesGiveTheirSideByPrefixOrSuffix) {
+  EXPECT_EQ(name_side("LFOOT_CGM_2.4"), 'L');
+  EXPECT_EQ(name_side("Daphnee:RHEE"), 'R');
+  EXPECT_EQ(name_side("RightFoot"), 'R');
+  EXPECT_EQ(name_side("leftfoot"), 'L');
+  EXPECT_EQ(name_side("Foot_L"), 'L');
+  EXPECT_EQ(name_side("foot.r"), 'R');
+  EXPECT_EQ(name_side("calcn_r"), 'R');
+  EXPECT_EQ(name_side("Hips"), 0);
+  EXPECT_EQ(name_side("Lfoot"), 0);  // L then a small letter: a word, not a side
+  EXPECT_EQ(name_side("Foot_X"), 0);
+  EXPECT_EQ(name_side("_L"), 0);
+  // A suffix-named foot takes its side's markers too.
+  const Take take = named({{"Foot_L", std::nullopt}, {"LHEE", std::nullopt}});
+  EXPECT_EQ(names(take, foot_parts(take, 0)), (std::vector<std::string>{"Foot_L", "LHEE"}));
+}
+
 TEST(FootParts, FootprintsJoinTheConstraintsOfEveryPart) {
   const Take take = named({{"LFOOT", std::nullopt},
                            {"LHEE", std::nullopt},
