@@ -66,14 +66,14 @@ std::string describe_matches(const Take& take, const std::vector<LabelledEventMa
   const std::size_t found = matches.size() - none;
   std::string out = std::to_string(matches.size()) + " foot strikes and offs in the file: ";
   if (found == 0) {
-    return out + "none found of their foot and kind";
+    return out + "none found";
   }
   char line[96];
-  std::snprintf(line, sizeof line, " within %.0f ms of one found (mean %.0f ms)", worst,
+  std::snprintf(line, sizeof line, " found within %.0f ms (mean %.0f ms)", worst,
                 total / static_cast<double>(found));
   out += (none > 0 ? std::to_string(found) : std::string("each")) + line;
   if (none > 0) {
-    out += ", " + std::to_string(none) + " with none found";
+    out += ", " + std::to_string(none) + " not found";
   }
   return out;
 }

@@ -25,9 +25,9 @@ struct LabelledEventMatch {
 std::vector<LabelledEventMatch> match_labelled_events(const Take& take,
                                                       const std::vector<GaitEvent>& found);
 
-// "17 foot strikes and offs in the file: each within 70 ms of one found (mean 22 ms)", or
-// "...: 15 within ..., 2 with none found", or "...: none found of their foot and kind": what
-// the reports say of `matches` (not empty).
+// "17 foot strikes and offs in the file: each found within 70 ms (mean 22 ms)", or "...: 15
+// found within ..., 2 not found", or "...: none found" (of the same side and kind): what the
+// reports say of `matches` (not empty).
 std::string describe_matches(const Take& take, const std::vector<LabelledEventMatch>& matches);
 
 // Whether a label names a foot strike (true) or a foot off (false); none for another event.

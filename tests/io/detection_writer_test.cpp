@@ -131,8 +131,8 @@ TEST(DetectionWriter, ReportsSetTheLabelledEventsBesideTheFoundOnes) {
   EXPECT_EQ(l[1]["found_frame"], 6);
   EXPECT_EQ(l[1]["error_frames"], -1);
   EXPECT_TRUE(l[2]["found_frame"].is_null());
-  EXPECT_NE(text.str().find("labelled   3 foot strikes and offs in the file: 2 within 20 ms of "
-                            "one found (mean 15 ms), 1 with none found"),
+  EXPECT_NE(text.str().find("labelled   3 foot strikes and offs in the file: 2 found within 20 "
+                            "ms (mean 15 ms), 1 not found"),
             std::string::npos)
       << text.str();
 }
