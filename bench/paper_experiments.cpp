@@ -79,7 +79,7 @@ void report(const std::string& out_dir, const std::string& name, const Take& tak
 std::string feet(const Take& take, const Detection& d) {
   std::string out;
   for (const FootSummary& f : summarize(take, d.constraints).feet) {
-    out += (out.empty() ? "" : ", ") + f.foot + " " + std::to_string(f.footprints);
+    out += (out.empty() ? "" : ", ") + f.foot + " " + std::to_string(f.footprints());
   }
   return out;
 }
@@ -187,7 +187,7 @@ int main(int argc, char** argv) {
     std::string cover;
     for (const FootSummary& f : summarize(idle, d.constraints).feet) {
       cover +=
-          (cover.empty() ? "" : ", ") + f.foot + " " + std::to_string(f.frames) + "/100 frames";
+          (cover.empty() ? "" : ", ") + f.foot + " " + std::to_string(f.frames()) + "/100 frames";
     }
     rows.push_back({"waiting man (GAMES-105 idle, frames 0-99)", 100, 0.12, ms,
                     "feet covered: " + cover, "both feet planted on all 100 frames"});

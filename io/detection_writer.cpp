@@ -58,7 +58,7 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
                           const DetectionCounts& counts) {
   Json j;
   j["schema"] = "stillpoint/1";
-  Json& t = j["take"];
+  Json t;
   t["files"] = take.files;
   t["frames"] = take.frames;
   if (take.files_cut()) {
@@ -72,11 +72,12 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
   t["unit_guessed"] = take.unit_guessed;
   t["unit_reason"] = take.unit_reason;
   if (!take.clip.empty()) {
-    j["take"]["clip"] = take.clip;  // as asked for, so that the take can be read again
+    t["clip"] = take.clip;  // as asked for, so that the take can be read again
   }
   if (!take.clips.empty()) {
-    j["take"]["clips"] = clips_json(take);
+    t["clips"] = clips_json(take);
   }
+  j["take"] = std::move(t);
   j["parameters"] = parameters(settings);
   Json list = Json::array();
   std::map<std::string, std::size_t> by_kind{{"rigid", 0}, {"line", 0}, {"point", 0}};
@@ -124,8 +125,8 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
         prints.push_back({first, last});
       }
       feet.push_back({{"foot", f.foot},
-                      {"footprints", f.footprints},
-                      {"frames", f.frames},
+                      {"footprints", f.footprints()},
+                      {"frames", f.frames()},
                       {"prints", std::move(prints)}});
     }
     j["summary"]["feet"] = std::move(feet);
@@ -283,8 +284,8 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
   }
   for (const FootSummary& f : s.feet) {
     std::snprintf(line, sizeof line, "footprints %-24s %3zu (%zu frames, %.1f %% of the take)\n",
-                  f.foot.c_str(), f.footprints, f.frames,
-                  100.0 * static_cast<double>(f.frames) / static_cast<double>(take.frames));
+                  f.foot.c_str(), f.footprints(), f.frames(),
+                  100.0 * static_cast<double>(f.frames()) / static_cast<double>(take.frames));
     out << line;
   }
   const std::vector<LabelledEventMatch> matches =

@@ -9,35 +9,20 @@
 namespace stillpoint {
 
 std::vector<GaitEvent> gait_events(const std::vector<FootSummary>& feet, std::size_t frames) {
-  struct Keyed {
-    GaitEvent event;
-    std::size_t foot;  // its index in `feet`
-  };
-  std::vector<Keyed> all;
-  for (std::size_t k = 0; k < feet.size(); ++k) {
-    for (const auto& [first, last] : feet[k].prints) {
+  std::vector<GaitEvent> out;  // in the order of `feet`, which the stable sort keeps on ties
+  for (const FootSummary& foot : feet) {
+    for (const auto& [first, last] : foot.prints) {
       if (first > 0) {
-        all.push_back({{feet[k].foot, true, first}, k});
+        out.push_back({foot.foot, true, first});
       }
       if (last + 1 < frames) {
-        all.push_back({{feet[k].foot, false, last}, k});
+        out.push_back({foot.foot, false, last});
       }
     }
   }
-  std::stable_sort(all.begin(), all.end(), [](const Keyed& a, const Keyed& b) {
-    if (a.event.frame != b.event.frame) {
-      return a.event.frame < b.event.frame;
-    }
-    if (a.event.strike != b.event.strike) {
-      return a.event.strike;
-    }
-    return a.foot < b.foot;
+  std::stable_sort(out.begin(), out.end(), [](const GaitEvent& a, const GaitEvent& b) {
+    return a.frame != b.frame ? a.frame < b.frame : a.strike && !b.strike;
   });
-  std::vector<GaitEvent> out;
-  out.reserve(all.size());
-  for (Keyed& k : all) {
-    out.push_back(std::move(k.event));
-  }
   return out;
 }
 

@@ -2,7 +2,6 @@
 #include "io/clip_listing.hpp"
 #include "io/file_cut_note.hpp"
 #include "io/labelled_event_match.hpp"
-#include "kernel/ascii.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -217,9 +216,8 @@ void foot_charts(std::ostream& out, const Take& take, const std::vector<Constrai
     // The file's labelled strikes and offs of this foot's side (a C3D file's EVENT group).
     const char side = name_side(foot.foot);
     for (const LabelledEvent& e : take.labelled_events) {
-      const std::string context = ascii_lower(e.context);
       const std::optional<bool> strike = labelled_strike(e);
-      if (side == 0 || !e.frame || !strike || context != (side == 'L' ? "left" : "right")) {
+      if (side == 0 || !e.frame || !strike || labelled_side(e) != side) {
         continue;
       }
       const double x = label + static_cast<double>(*e.frame) * x_per_frame;
@@ -295,8 +293,8 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
     out << "<tr><th>implied</th><td>" << count << ' ' << what << " (not listed)</td></tr>\n";
   }
   for (const FootSummary& f : s.feet) {
-    out << "<tr><th>footprints " << escape(f.foot) << "</th><td>" << f.footprints << " ("
-        << f.frames << " frames)</td></tr>\n";
+    out << "<tr><th>footprints " << escape(f.foot) << "</th><td>" << f.footprints() << " ("
+        << f.frames() << " frames)</td></tr>\n";
   }
   const std::vector<LabelledEventMatch> matches =
       match_labelled_events(take, gait_events(s.feet, take.frames));

@@ -21,13 +21,25 @@ std::optional<bool> labelled_strike(const LabelledEvent& e) {
   return std::nullopt;
 }
 
+char labelled_side(const LabelledEvent& e) {
+  const std::string context = ascii_lower(e.context);
+  return context == "left" ? 'L' : context == "right" ? 'R' : 0;
+}
+
+namespace {
+
+std::size_t frame_distance(std::size_t a, std::size_t b) {
+  return a > b ? a - b : b - a;
+}
+
+}  // namespace
+
 std::vector<LabelledEventMatch> match_labelled_events(const Take& take,
                                                       const std::vector<GaitEvent>& found) {
   std::vector<LabelledEventMatch> out;
   for (std::size_t k = 0; k < take.labelled_events.size(); ++k) {
     const LabelledEvent& e = take.labelled_events[k];
-    const std::string context = ascii_lower(e.context);
-    const char side = context == "left" ? 'L' : context == "right" ? 'R' : 0;
+    const char side = labelled_side(e);
     const std::optional<bool> strike = labelled_strike(e);
     if (side == 0 || !strike || !e.frame) {
       continue;
@@ -37,10 +49,7 @@ std::vector<LabelledEventMatch> match_labelled_events(const Take& take,
       if (g.strike != *strike || name_side(g.foot) != side) {
         continue;
       }
-      const auto distance = [&](std::size_t f) {
-        return f > *e.frame ? f - *e.frame : *e.frame - f;
-      };
-      if (!m.found || distance(g.frame) < distance(*m.found)) {
+      if (!m.found || frame_distance(g.frame, *e.frame) < frame_distance(*m.found, *e.frame)) {
         m.found = g.frame;
       }
     }
@@ -57,9 +66,10 @@ std::string describe_matches(const Take& take, const std::vector<LabelledEventMa
       ++none;
       continue;
     }
-    const std::size_t at = *take.labelled_events[m.labelled].frame;
     const double ms =
-        1000.0 * static_cast<double>(*m.found > at ? *m.found - at : at - *m.found) / take.fps;
+        1000.0 *
+        static_cast<double>(frame_distance(*m.found, *take.labelled_events[m.labelled].frame)) /
+        take.fps;
     worst = std::max(worst, ms);
     total += ms;
   }

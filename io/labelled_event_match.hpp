@@ -33,4 +33,7 @@ std::string describe_matches(const Take& take, const std::vector<LabelledEventMa
 // Whether a label names a foot strike (true) or a foot off (false); none for another event.
 std::optional<bool> labelled_strike(const LabelledEvent& e);
 
+// The side an event's context names: 'L' for "Left", 'R' for "Right" (any case), else 0.
+char labelled_side(const LabelledEvent& e);
+
 }  // namespace stillpoint

@@ -91,12 +91,11 @@ bool is_side_foot_marker(const Take& take, std::size_t i, const std::vector<char
   return s == subject && n > 0 && m == side && is_foot_marker_code(l.substr(n));
 }
 
-}  // namespace
-
-std::vector<std::size_t> foot_parts(const Take& take, std::size_t foot) {
+// foot_parts, with objects_with_children(take).
+std::vector<std::size_t> foot_parts(const Take& take, std::size_t foot,
+                                    const std::vector<char>& has_children) {
   const std::string subject = subject_and_label(take.objects[foot].name).first;
   const char side = name_side(take.objects[foot].name);
-  const std::vector<char> has_children = objects_with_children(take);
   std::vector<std::size_t> parts;
   for (std::size_t i = 0; i < take.objects.size(); ++i) {
     if (is_under(take, i, foot) ||
@@ -107,7 +106,14 @@ std::vector<std::size_t> foot_parts(const Take& take, std::size_t foot) {
   return parts;
 }
 
+}  // namespace
+
+std::vector<std::size_t> foot_parts(const Take& take, std::size_t foot) {
+  return foot_parts(take, foot, objects_with_children(take));
+}
+
 std::vector<FootSummary> feet_of(const Take& take) {
+  const std::vector<char> has_children = objects_with_children(take);
   std::vector<FootSummary> feet;
   std::set<std::pair<std::string, char>> sided;  // the subjects' sides with a foot segment
   for (std::size_t f = 0; f < take.objects.size(); ++f) {
@@ -118,12 +124,11 @@ std::vector<FootSummary> feet_of(const Take& take) {
     FootSummary foot;
     foot.foot = o.name;
     foot.object = f;
-    foot.parts = foot_parts(take, f);
+    foot.parts = foot_parts(take, f, has_children);
     feet.push_back(std::move(foot));
     sided.insert({subject_and_label(o.name).first, name_side(o.name)});
   }
   // Foot markers of a side that no foot segment names: a foot of their own.
-  const std::vector<char> has_children = objects_with_children(take);
   std::map<std::pair<std::string, char>, std::vector<std::size_t>> markers;
   std::vector<std::pair<std::string, char>> order;
   for (std::size_t i = 0; i < take.objects.size(); ++i) {
@@ -218,7 +223,6 @@ ReportSummary summarize(const Take& take, const std::vector<Constraint>& constra
       }
     }
     for (std::size_t i = 0; i < take.frames; ++i) {
-      foot.frames += covered[i];
       if (covered[i] && (i == 0 || !covered[i - 1])) {
         foot.prints.emplace_back(i, i);
       }
@@ -226,7 +230,6 @@ ReportSummary summarize(const Take& take, const std::vector<Constraint>& constra
         foot.prints.back().second = i;
       }
     }
-    foot.footprints = foot.prints.size();
     s.feet.push_back(std::move(foot));
   }
   for (std::size_t p = 0; p < take.objects.size(); ++p) {

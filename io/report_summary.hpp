@@ -12,15 +12,24 @@
 namespace stillpoint {
 
 struct FootSummary {
-  std::string foot;            // the foot's top segment (a name with "foot" or "ankle"), or
-                               // "left foot" / "right foot" for markers alone (feet_of)
-  std::size_t object = 0;      // its index in Take::objects (the first marker's)
-  std::size_t footprints = 0;  // groups of overlapping world constraints on its segments
-  std::size_t frames = 0;      // frames covered by them
-  // Each footprint's first and last frame, in frame order.
+  std::string foot;        // the foot's top segment (a name with "foot" or "ankle"), or
+                           // "left foot" / "right foot" for markers alone (feet_of)
+  std::size_t object = 0;  // its index in Take::objects (the first marker's)
+  // Each footprint (a run of frames its parts' world constraints cover): its first and last
+  // frame, in frame order.
   std::vector<std::pair<std::size_t, std::size_t>> prints;
   // The objects whose world constraints make its footprints (foot_parts), in take order.
   std::vector<std::size_t> parts;
+
+  std::size_t footprints() const { return prints.size(); }
+  // The frames the footprints cover.
+  std::size_t frames() const {
+    std::size_t n = 0;
+    for (const auto& [first, last] : prints) {
+      n += last - first + 1;
+    }
+    return n;
+  }
 };
 
 struct PropSummary {

@@ -9,11 +9,13 @@
 
 namespace stillpoint {
 
+inline char ascii_lower(char c) {
+  return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+}
+
 inline std::string ascii_lower(std::string s) {
   for (char& c : s) {
-    if (c >= 'A' && c <= 'Z') {
-      c = static_cast<char>(c - 'A' + 'a');
-    }
+    c = ascii_lower(c);
   }
   return s;
 }
@@ -24,10 +26,7 @@ inline bool ascii_iequals(std::string_view a, std::string_view b) {
     return false;
   }
   for (std::size_t i = 0; i < a.size(); ++i) {
-    char x = a[i], y = b[i];
-    x = x >= 'A' && x <= 'Z' ? static_cast<char>(x - 'A' + 'a') : x;
-    y = y >= 'A' && y <= 'Z' ? static_cast<char>(y - 'A' + 'a') : y;
-    if (x != y) {
+    if (ascii_lower(a[i]) != ascii_lower(b[i])) {
       return false;
     }
   }

@@ -14,7 +14,6 @@ namespace {
 FootSummary foot(const std::string& name, std::vector<std::pair<std::size_t, std::size_t>> prints) {
   FootSummary f;
   f.foot = name;
-  f.footprints = prints.size();
   f.prints = std::move(prints);
   return f;
 }

@@ -28,6 +28,15 @@ Take named(const std::vector<std::pair<std::string, std::optional<std::size_t>>>
   return take;
 }
 
+// Objects without parents, as a C3D file's markers are.
+Take markers(const std::vector<std::string>& labels, std::size_t frames = 10) {
+  std::vector<std::pair<std::string, std::optional<std::size_t>>> objects;
+  for (const std::string& label : labels) {
+    objects.emplace_back(label, std::nullopt);
+  }
+  return named(objects, frames);
+}
+
 std::vector<std::string> names(const Take& take, const std::vector<std::size_t>& parts) {
   std::vector<std::string> out;
   for (const std::size_t i : parts) {
@@ -51,24 +60,14 @@ TEST(FootParts, ASkeletonsFootIsItsSubtree) {
 }
 
 TEST(FootParts, AMarkerTakesFootHoldsItsSidesFootMarkersAndSegments) {
-  const Take take = named({{"LFOOT_CGM_2.4", std::nullopt},
-                           {"LTOES_CGM_2.4O", std::nullopt},
-                           {"LFO", std::nullopt},
-                           {"LHEE", std::nullopt},
-                           {"LTOE", std::nullopt},
-                           {"lfmh", std::nullopt},
-                           {"LVMH", std::nullopt},
-                           {"LANK", std::nullopt},
-                           {"LKNE", std::nullopt},
-                           {"RHEE", std::nullopt},
-                           {"Other:LHEE", std::nullopt},
-                           {"LeftHeel", std::nullopt},
-                           {"Daphnee:LTOE", std::nullopt}});
+  const Take take =
+      markers({"LFOOT_CGM_2.4", "LTOES_CGM_2.4O", "LFO", "LHEE", "LTOE", "lfmh", "LVMH", "LANK",
+               "LKNE", "RHEE", "Other:LHEE", "LeftHeel", "Daphnee:LTOE"});
   EXPECT_EQ(names(take, foot_parts(take, 0)),
             (std::vector<std::string>{"LFOOT_CGM_2.4", "LTOES_CGM_2.4O", "LFO", "LHEE", "LTOE",
                                       "LVMH", "LANK", "LeftHeel"}));
   // A foot without a side in its name has only its subtree.
-  const Take plain = named({{"foot", std::nullopt}, {"LHEE", std::nullopt}});
+  const Take plain = markers({"foot", "LHEE"});
   EXPECT_EQ(names(plain, foot_parts(plain, 0)), (std::vector<std::string>{"foot"}));
 }
 
@@ -85,16 +84,12 @@ TEST(FootParts, NamesGiveTheirSideByPrefixOrSuffix) {
   EXPECT_EQ(name_side("Foot_X"), 0);
   EXPECT_EQ(name_side("_L"), 0);
   // A suffix-named foot takes its side's markers too.
-  const Take take = named({{"Foot_L", std::nullopt}, {"LHEE", std::nullopt}});
+  const Take take = markers({"Foot_L", "LHEE"});
   EXPECT_EQ(names(take, foot_parts(take, 0)), (std::vector<std::string>{"Foot_L", "LHEE"}));
 }
 
 TEST(FootParts, FootprintsJoinTheConstraintsOfEveryPart) {
-  const Take take = named({{"LFOOT", std::nullopt},
-                           {"LHEE", std::nullopt},
-                           {"LTOE", std::nullopt},
-                           {"RHEE", std::nullopt}},
-                          100);
+  const Take take = markers({"LFOOT", "LHEE", "LTOE", "RHEE"}, 100);
   const std::vector<Constraint> cs{test::constraint(1, std::nullopt, 10, 30),  // heel strike
                                    test::constraint(2, std::nullopt, 25, 50),  // toe off
                                    test::constraint(0, std::nullopt, 70, 80),
@@ -102,8 +97,8 @@ TEST(FootParts, FootprintsJoinTheConstraintsOfEveryPart) {
                                    test::constraint(1, 2, 5, 95)};            // not the world
   const ReportSummary s = summarize(take, cs);
   ASSERT_EQ(s.feet.size(), 2u);
-  EXPECT_EQ(s.feet[0].footprints, 2u);
-  EXPECT_EQ(s.feet[0].frames, 41u + 11u);
+  EXPECT_EQ(s.feet[0].footprints(), 2u);
+  EXPECT_EQ(s.feet[0].frames(), 41u + 11u);
   EXPECT_EQ(s.feet[0].prints,
             (std::vector<std::pair<std::size_t, std::size_t>>{{10, 50}, {70, 80}}));
   // The right side has no foot segment: its heel marker is a foot of its own.
@@ -113,12 +108,8 @@ TEST(FootParts, FootprintsJoinTheConstraintsOfEveryPart) {
 }
 
 TEST(FootParts, MarkersAloneMakeAFootPerSubjectAndSide) {
-  const Take take = named({{"Ann:LHEE", std::nullopt},
-                           {"Ann:RTOE", std::nullopt},
-                           {"Ann:LTOE", std::nullopt},
-                           {"Ann:LKNE", std::nullopt},
-                           {"Bob:LHEE", std::nullopt},
-                           {"Bob:LFOOT", std::nullopt}});  // Bob's left foot segment
+  const Take take = markers({"Ann:LHEE", "Ann:RTOE", "Ann:LTOE", "Ann:LKNE", "Bob:LHEE",
+                             "Bob:LFOOT"});  // Bob's left foot segment
   const std::vector<FootSummary> feet = feet_of(take);
   ASSERT_EQ(feet.size(), 3u);
   EXPECT_EQ(feet[0].foot, "Bob:LFOOT");  // segments first

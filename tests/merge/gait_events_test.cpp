@@ -60,7 +60,11 @@ TEST(GaitEvents, FootStrikesAndFootOffsBoundTheFeetsConstraints) {
       }
     }
     // One stance per step: five for the right foot, five for the left (both cut by the take).
-    EXPECT_EQ(foot.footprints, 5u) << "LR"[side];
+    EXPECT_EQ(foot.footprints(), 5u) << "LR"[side];
+    // The stance share of a walking gait cycle (docs/experiments.md: 62 % and 54 %).
+    EXPECT_EQ(
+        std::lround(100.0 * static_cast<double>(foot.frames()) / static_cast<double>(take.frames)),
+        side == 0 ? 62 : 54);
   }
   long worst = 0, total = 0;
   for (const Event& e : events) {
@@ -154,6 +158,23 @@ TEST(GaitEvents, MarkersAloneGiveTheLabelledEvents) {
   // rest a little after the foot strikes, the left heel's 50 to 90 ms after).
   EXPECT_LE(worst, 10);
   EXPECT_LE(static_cast<double>(total) / static_cast<double>(matches.size()), 3.5);
+}
+
+// Running stances are shorter than the default minimum duration (docs/tolerances.md): the
+// Bandai run's toes hold still for 0.10 to 0.13 s, and the default finds its footprints on
+// the left foot only, 3; with a minimum of 0.1 s, 4 and 3.
+TEST(GaitEvents, RunningStancesNeedAShorterMinimumDuration) {
+  STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
+  const Take take = load_take({dir + "/bandai2_run_normal_001.bvh"});
+  for (const double min_duration : {0.15, 0.1}) {
+    DetectionSettings settings;
+    settings.min_duration = min_duration;
+    const ReportSummary s = summarize(take, detect_constraints(take, settings).constraints);
+    ASSERT_EQ(s.feet.size(), 2u);
+    EXPECT_EQ(s.feet[0].foot, "Foot_L");
+    EXPECT_EQ(s.feet[0].footprints(), min_duration > 0.12 ? 3u : 4u);
+    EXPECT_EQ(s.feet[1].footprints(), min_duration > 0.12 ? 0u : 3u);
+  }
 }
 
 }  // namespace
