@@ -78,9 +78,10 @@ std::string whole_number(const std::string& text) {
 }
 
 void add_take_args(CLI::App& cmd, TakeArgs& args) {
-  cmd.add_option("files", args.files,
-                 "take file(s): BVH, C3D, FBX or glTF (.glb, .gltf); several files form one take, "
-                 "and a folder stands for the take files in it")
+  cmd.add_option(
+         "files", args.files,
+         "take file(s): BVH, C3D, TRC, FBX or glTF (.glb, .gltf); several files form one take, "
+         "and a folder stands for the take files in it")
       ->required();
   add_unit_option(cmd, args.unit);
   add_clip_option(cmd, args.clip);
@@ -299,7 +300,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     batch
         ->add_option(
             "inputs", batch_options.inputs,
-            "take files and folders (searched recursively for .bvh, .c3d, .fbx, .glb, .gltf)")
+            "take files and folders (searched recursively for .bvh, .c3d, .trc, .fbx, .glb, .gltf)")
         ->required();
     batch->add_option("-o,--output", batch_options.output, "JSON Lines output (default stdout)");
     batch->add_option("-j,--jobs", batch_options.jobs, "parallel takes (default: all cores)")

@@ -4,6 +4,7 @@ add_library(stillpoint_io STATIC
   bvh_parser.cpp
   c3d_objects.cpp
   c3d_parser.cpp
+  trc_parser.cpp
   clip_listing.cpp
   constraint_csv_writer.cpp
   contact_comparison.cpp

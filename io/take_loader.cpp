@@ -16,6 +16,7 @@
 #include "io/c3d_objects.hpp"
 #include "io/gltf_reader.hpp"
 #include "io/input_error.hpp"
+#include "io/trc_parser.hpp"
 #include "kernel/ascii.hpp"
 #include "kernel/unit_guess.hpp"
 
@@ -38,7 +39,8 @@ std::string describe_frame_time_range() {
 
 bool is_take_file(const std::string& path) {
   const std::string ext = lower_extension(path);
-  return ext == ".bvh" || ext == ".c3d" || ext == ".fbx" || ext == ".glb" || ext == ".gltf";
+  return ext == ".bvh" || ext == ".c3d" || ext == ".fbx" || ext == ".glb" || ext == ".gltf" ||
+         ext == ".trc";
 }
 
 bool same_frame_rate(double a, double b) {
@@ -166,24 +168,28 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
         if (take.up.isZero()) {
           take.up = gltf.up;
         }
-      } else if (ext == ".c3d") {
-        C3dFile c3d = read_c3d(path);
+      } else if (ext == ".c3d" || ext == ".trc") {
+        // A TRC file reads into a C3D file's form: markers, rate, unit, first frame.
+        const bool trc = ext == ".trc";
+        C3dFile c3d = trc ? read_trc(path) : read_c3d(path);
+        const char* unit_field = trc ? "the TRC header's Units" : "POINT:UNITS";
         const std::optional<Unit> unit = options.unit ? options.unit : parse_unit(c3d.units);
         if (!unit) {
           throw InputError(path, 0,
-                           "POINT:UNITS is '" + c3d.units + "', expected one of " + unit_choices() +
-                               " (or give --unit)");
+                           std::string(unit_field) + " is '" + c3d.units + "', expected one of " +
+                               unit_choices() + " (or give --unit)");
         }
         if (!options.unit) {
-          declare(f, *unit, "POINT:UNITS of the C3D file");
+          declare(f, *unit, trc ? "Units of the TRC file" : "POINT:UNITS of the C3D file");
         }
         frames = c3d.frames;
         frame_time = 1.0 / c3d.rate;
         per_file.push_back(c3d_objects(c3d, f, metres_per_unit(*unit)));
         if (per_file.back().empty()) {
           throw InputError(path, 0,
-                           "no markers, expected 3D points seen on some frame that are not model "
-                           "outputs (POINT:ANGLES, FORCES...)");
+                           trc ? "no markers, expected 3D points seen on some frame"
+                               : "no markers, expected 3D points seen on some frame that are not "
+                                 "model outputs (POINT:ANGLES, FORCES...)");
         }
         for (std::size_t k = 0; k < c3d.plate_loads.size(); ++k) {
           take.force_plates.push_back({f, c3d.plate_numbers[k], std::move(c3d.plate_loads[k])});
@@ -267,8 +273,8 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
   }
   if (!options.clip.empty() && take.clips.empty()) {
     throw InputError(paths[0], 0,
-                     "has no animation clips, expected a glTF or FBX file for --clip (BVH and C3D "
-                     "files hold one take each)");
+                     "has no animation clips, expected a glTF or FBX file for --clip (BVH, C3D "
+                     "and TRC files hold one take each)");
   }
   take.clip = options.clip;
   take.fps = fps_from_frame_time(take.frame_time);

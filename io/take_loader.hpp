@@ -22,8 +22,8 @@ struct LoadOptions {
   std::string clip{};
 };
 
-// Whether `path` names a file load_take reads, by its extension (.bvh, .c3d, .fbx, .glb, .gltf,
-// in any case).
+// Whether `path` names a file load_take reads, by its extension (.bvh, .c3d, .trc, .fbx, .glb,
+// .gltf, in any case).
 bool is_take_file(const std::string& path);
 
 // Whether two frame times (seconds) are one clock: they snap to the same whole rate (files
@@ -39,20 +39,20 @@ bool same_frame_rate(double a, double b);
 constexpr std::size_t kTakeLengthSlackPercent = 1;
 bool same_take_length(std::size_t a, std::size_t b);
 
-// Reads every file (BVH: *.bvh; C3D: *.c3d; glTF: *.glb, *.gltf; FBX: *.fbx) and joins them
-// into one take. Its unit: options.unit when given (for every file); else the first that its
-// C3D, glTF (metres) and FBX (UnitScaleFactor) files declare, the positions and zones of the
-// files declaring another converted to it, and those of BVH files too when their own
-// skeletons (guess_unit over the BVH files alone) would be over 3 times too large or too
-// small in it (then they are in the unit guess_unit finds; a BVH file with only props is
-// taken to be in the declared unit); else guessed from the skeleton (BVH).
-// Its up axis: the first that a C3D or FBX file declares. All files must have the same
-// frame rate (frame times that snap to the same whole rate, or differ by at most a relative
-// 1e-6) and frame counts that are one take's (same_take_length, between the shortest and
-// the longest); otherwise InputError names the file that differs. The take is then the
-// files' common first frames: the longer files are cut (Take::file_frames says by how much).
-// Objects keep file order. A name used in more than one file is prefixed, in every file that uses
-// it, with the file's stem and a colon ("leftHand:WRIST"); a name repeated inside one file gets
+// Reads every file (BVH: *.bvh; C3D: *.c3d; TRC: *.trc; glTF: *.glb, *.gltf; FBX: *.fbx) and
+// joins them into one take. Its unit: options.unit when given (for every file); else the first
+// that its C3D, TRC (Units), glTF (metres) and FBX (UnitScaleFactor) files declare, the positions
+// and zones of the files declaring another converted to it, and those of BVH files too when their
+// own skeletons (guess_unit over the BVH files alone) would be over 3 times too large or too small
+// in it (then they are in the unit guess_unit finds; a BVH file with only props is taken to be in
+// the declared unit); else guessed from the skeleton (BVH). Its up axis: the first that a C3D or
+// FBX file declares. All files must have the same frame rate (frame times that snap to the same
+// whole rate, or differ by at most a relative 1e-6) and frame counts that are one take's
+// (same_take_length, between the shortest and the longest); otherwise InputError names the file
+// that differs. The take is then the files' common first frames: the longer files are cut
+// (Take::file_frames says by how much). Objects keep file order. A name used in more than one file
+// is prefixed, in every file that uses it, with the file's stem and a colon ("leftHand:WRIST"); a
+// name repeated inside one file gets
 // "#2",
 // "#3"... Props are marked over the whole take (mark_props): an articulated object in a file
 // of its own (a laptop's base and screen) is a prop beside the hands or the body of the other
@@ -62,7 +62,7 @@ bool same_take_length(std::size_t a, std::size_t b);
 Take load_take(const std::vector<std::string>& paths, const LoadOptions& options = {});
 
 // The file types stillpoint reads, for messages.
-inline constexpr const char* kTakeFileTypes = ".bvh, .c3d, .fbx, .glb or .gltf";
+inline constexpr const char* kTakeFileTypes = ".bvh, .c3d, .trc, .fbx, .glb or .gltf";
 
 // The take files (is_take_file) in `folder`, and with `recursive` in the folders under it,
 // sorted. Throws InputError when it cannot be listed.

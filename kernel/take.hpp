@@ -94,7 +94,8 @@ struct Take {
   // to the take's common first frames (load_take: files a frame or a few apart).
   std::vector<std::size_t> file_frames;
   // The files' own number of frame 0: a C3D file's first frame (its header; frames are
-  // numbered from there, often 1); 0 for BVH and glTF. Frames are 0-based everywhere else.
+  // numbered from there, often 1) or a TRC file's first Frame#; 0 for BVH and glTF. Frames
+  // are 0-based everywhere else.
   std::size_t file_first_frame = 0;
   double frame_time = 0.0;  // seconds, as written in the file(s)
   double fps = 0.0;         // frames per second; see fps_from_frame_time

@@ -117,20 +117,27 @@ cli_test(compare_bad_report 1 ARGS compare @INPUT@ @INPUT@ INPUT "not json\n"
 cli_test(batch_missing 1 ARGS batch /nonexistent/folder ERR "/nonexistent/folder: no such file")
 # A folder of other files is an error, not a run of no takes that succeeds.
 cli_test(batch_no_takes 1 ARGS batch ${CMAKE_CURRENT_BINARY_DIR}/batch_no_takes INPUT "notes\n"
-         NAME notes.txt ERR "batch_no_takes: holds no .bvh, .c3d, .fbx, .glb or .gltf files, expected at least one take")
+         NAME notes.txt ERR "batch_no_takes: holds no .bvh, .c3d, .trc, .fbx, .glb or .gltf files, expected at least one take")
 # One file twice would be two copies of every object.
 cli_test(detect_file_twice 1 ARGS detect ${take} ${take}
          ERR "cmu_131_01_start_walk_stop.bvh: is given twice, expected each take file once")
 cli_test(bad_glb 1 ARGS info @INPUT@ NAME take.glb INPUT "glTF not really\n"
          ERR "take.glb: cannot read as glTF")
 cli_test(unsupported_type 1 ARGS info @INPUT@ NAME take.obj INPUT "x\n"
-         ERR "take.obj: unsupported file type '.obj', expected .bvh, .c3d, .fbx, .glb or .gltf")
+         ERR "take.obj: unsupported file type '.obj', expected .bvh, .c3d, .trc, .fbx, .glb or .gltf")
 # FBX goes through the same helper as glTF.
 cli_test(bad_fbx 1 ARGS info @INPUT@ NAME take.fbx INPUT "not an FBX file\n"
          ERR "^stillpoint: error: [^\n]*take.fbx: cannot read as FBX[^\n]*\n?$")
 # A C3D file that is not one: one line naming the file and the byte, exit 1.
 cli_test(bad_c3d 1 ARGS detect @INPUT@ NAME take.c3d INPUT "not a C3D file\n"
          ERR "^stillpoint: error: [^\n]*take.c3d: at byte 0: expected a 512-byte header[^\n]*\n?$")
+# A TRC file: read (info), and a malformed one is one line naming the file, the line and
+# what was expected, exit 1.
+set(trc_head "PathFileType\t4\t(X/Y/Z)\ttake.trc\nDataRate\tNumFrames\tNumMarkers\tUnits\n100\t2\t1\tmm\nFrame#\tTime\tLHEE\n\t\tX1\tY1\tZ1\n\n")
+cli_test(info_trc 0 ARGS info @INPUT@ NAME take.trc INPUT "${trc_head}7\t0\t1\t2\t3\n8\t0.01\t1\t2\t3\n"
+         OUT "frames:   2 \\(the file numbers them from 7\\)\nfps:      100 [^\n]*\n[^\n]*\nunit:     mm [^\n]*Units of the TRC file[^\n]*\nobjects:  1\n  LHEE\n")
+cli_test(bad_trc 1 ARGS detect @INPUT@ NAME take.trc INPUT "${trc_head}7\t0\t1\t2\t3\n8\t0.01\t1\tz\t3\n"
+         ERR "^stillpoint: error: [^\n]*take.trc:8: LHEE's Y is 'z', expected a number, or an empty cell or NaN for a marker not seen\n?$")
 # A NaN in a glTF buffer (tests/data/invalid, written for this test) is no JSON error: the
 # reader names the node and the key, and no report of NaN poses is written.
 cli_test(gltf_nan_key 1 ARGS detect ${PROJECT_SOURCE_DIR}/tests/data/invalid/box_nan_translation.gltf
@@ -146,7 +153,7 @@ cli_test(gltf_time_limit 1 ARGS info @INPUT@ INPUT "glTF" NAME input.glb
 cli_test(threads_option 0 ARGS detect --threads 1 ${take} OUT "cmu")
 # A folder is the take files in it; one without any is one line, exit 1.
 cli_test(folder_without_takes 1 ARGS detect ${CMAKE_CURRENT_SOURCE_DIR}
-         ERR "^stillpoint: error: [^\n]*tests/cli: is a folder without .bvh, .c3d, .fbx, .glb or .gltf files, expected a take\n?$")
+         ERR "^stillpoint: error: [^\n]*tests/cli: is a folder without .bvh, .c3d, .trc, .fbx, .glb or .gltf files, expected a take\n?$")
 cli_test(folder_of_one_take 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data OUT "frames:   994")
 cli_test(batch_one_file_per_take 0 ARGS batch --one-file-per-take ${take}
          ERR "1 take, 1 ok, 0 failed")

@@ -1,12 +1,12 @@
 // libFuzzer target: a take file of any bytes through the whole command line, as the program
 // reads it (`stillpoint info`, then `stillpoint detect` in text and JSON), in process.
 //
-// The input's first byte picks the file type (even: .bvh, odd: .c3d; glTF and FBX are read by
-// Assimp in a helper process and are not fuzzed here), the rest is the file. The contract
-// checked, beyond the sanitizers' (no crash, no undefined behaviour, no leak): the exit code
-// is 0 or 1, and on 1 the diagnostic is one line naming the file, from the readers' own
-// checks (not an exception they let escape). libFuzzer's -timeout and
-// -rss_limit_mb catch hangs and giant allocations.
+// The input's first byte picks the file type (modulo 3: 0 .bvh, 1 .c3d, 2 .trc; glTF and FBX
+// are read by Assimp in a helper process and are not fuzzed here), the rest is the file. The
+// contract checked, beyond the sanitizers' (no crash, no undefined behaviour, no leak): the exit
+// code is 0 or 1, and on 1 the diagnostic is one line naming the file, from the readers' own checks
+// (not an exception they let escape). libFuzzer's -timeout and -rss_limit_mb catch hangs and giant
+// allocations.
 //
 // Built with -DSTILLPOINT_FUZZ=ON and clang (tests/fuzz/README.md).
 
@@ -32,13 +32,15 @@ void run_command(const std::string& path, std::initializer_list<const char*> arg
   stillpoint::fuzz::expect_exit_contract(rc, err.str(), path, argv[1]);
 }
 
+constexpr const char* kTypes[3] = {".bvh", ".c3d", ".trc"};
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) {
     return 0;
   }
-  const std::string path = stillpoint::fuzz::temp_file(data[0] % 2 == 0 ? ".bvh" : ".c3d");
+  const std::string path = stillpoint::fuzz::temp_file(kTypes[data[0] % 3]);
   stillpoint::fuzz::write_file(path, reinterpret_cast<const char*>(data + 1), size - 1);
   run_command(path, {"info", "--threads", "1"});
   run_command(path, {"detect", "--threads", "1"});

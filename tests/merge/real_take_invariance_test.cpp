@@ -5,7 +5,9 @@
 //   the world, within a few percent: the same take sampled at a half and a quarter of its
 //   rate (the bundled take at 120 fps; the GAMES-105 walk at 100 fps, skipped when
 //   ../shared is absent). Exactly the same is not to be had: a quarter of the frames is other
-//   data, with other samples of the creep and the roll of each stance.
+//   data, with other samples of the creep and the roll of each stance;
+// - the markers of a C3D file written as TRC give the same constraints, geometry and all
+//   (the shared gait walk and Vicon box, skipped when ../shared is absent).
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +18,9 @@
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
 
+#include "io/c3d_file.hpp"
 #include "io/take_loader.hpp"
+#include "io/trc_test_text.hpp"
 #include "merge/detect_constraints.hpp"
 #include "test_support.hpp"
 
@@ -134,6 +138,38 @@ TEST(RealTakeInvariance, FrameRateKeepsFootCoverageOfTheBundledTake) {
 TEST(RealTakeInvariance, FrameRateKeepsFootCoverageOfTheGames105Walk) {
   STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
   expect_frame_rate_keeps_foot_coverage(load_take({dir + "/games105_walk_and_turn_left.bvh"}));
+}
+
+// A C3D file's markers and the same markers in a TRC file (as converters write it: markers
+// only, every coordinate to 17 digits) are one take: the same objects and constraints.
+void expect_trc_gives_the_c3d_constraints(const std::string& c3d_path) {
+  SCOPED_TRACE(c3d_path);
+  const test::TempFile trc(test::trc_text(read_c3d(c3d_path)), "markers.trc");
+  const Take a = load_take({c3d_path});
+  const Take b = load_take({trc.path()});
+  EXPECT_EQ(b.unit, a.unit);
+  EXPECT_EQ(b.fps, a.fps);
+  EXPECT_EQ(b.file_first_frame, a.file_first_frame);
+  ASSERT_EQ(b.objects.size(), a.objects.size());
+  for (std::size_t o = 0; o < a.objects.size(); ++o) {
+    EXPECT_EQ(b.objects[o].name, a.objects[o].name);
+    EXPECT_EQ(b.objects[o].prop, a.objects[o].prop);
+  }
+  const Detection da = detect_constraints(a, {});
+  const Detection db = detect_constraints(b, {});
+  ASSERT_GT(da.constraints.size(), 10u);
+  expect_same_constraints(da, db, "as TRC");
+  for (std::size_t k = 0; k < da.constraints.size() && k < db.constraints.size(); ++k) {
+    EXPECT_EQ(db.constraints[k].reference, da.constraints[k].reference) << k;
+    EXPECT_EQ(db.constraints[k].point, da.constraints[k].point) << k;
+    EXPECT_EQ(db.constraints[k].max_drift, da.constraints[k].max_drift) << k;
+  }
+}
+
+TEST(RealTakeInvariance, TrcMarkersGiveTheConstraintsOfTheirC3dFile) {
+  STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
+  expect_trc_gives_the_c3d_constraints(dir + "/c3dorg_pyCGM2_CGM24_Walking01_events.c3d");
+  expect_trc_gives_the_c3d_constraints(dir + "/ezc3d_vicon_box_and_right_arm.c3d");
 }
 
 }  // namespace
