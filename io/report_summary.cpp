@@ -22,8 +22,8 @@ std::pair<std::string, std::string> subject_and_label(const std::string& name) {
              : std::pair<std::string, std::string>{name.substr(0, colon), name.substr(colon + 1)};
 }
 
-// The length of the side prefix of `label` ("L" of "LFOOT", "Right" of "RightFoot") and its
-// side, 'L' or 'R'; 0 when it has none.
+// The length of the side prefix of `label` ("L" of "LFOOT", "Right" of "RightFoot", "R." of
+// OpenSim's "R.Heel") and its side, 'L' or 'R'; 0 when it has none.
 std::pair<std::size_t, char> side_prefix(const std::string& label) {
   const std::string lower = ascii_lower(label);
   if (lower.rfind("left", 0) == 0) {
@@ -32,6 +32,10 @@ std::pair<std::size_t, char> side_prefix(const std::string& label) {
   if (lower.rfind("right", 0) == 0) {
     return {5, 'R'};
   }
+  if (label.size() >= 3 && (lower[0] == 'l' || lower[0] == 'r') &&
+      (label[1] == '.' || label[1] == '_' || label[1] == '-')) {
+    return {2, static_cast<char>(lower[0] == 'l' ? 'L' : 'R')};
+  }
   if (label.size() >= 2 && (label[0] == 'L' || label[0] == 'R') && label[1] >= 'A' &&
       label[1] <= 'Z') {
     return {1, label[0]};
@@ -39,15 +43,28 @@ std::pair<std::size_t, char> side_prefix(const std::string& label) {
   return {0, 0};
 }
 
+// Whether the label after a side prefix names a foot marker or segment: its first word
+// (up to '.', '_' or '-': "Heel" of "Toe.Tip"'s side) one of the gait-lab codes, or any
+// label with "toe".
 bool is_foot_marker_code(const std::string& code) {
   const std::string c = ascii_lower(code);
-  for (const char* m :
-       {"hee", "heel", "cal", "toe", "ank", "fmh", "vmh", "mt1", "mt2", "mt5", "fo", "to"}) {
-    if (c == m) {
+  const std::string word = c.substr(0, c.find_first_of("._-"));
+  for (const char* m : {"hee", "heel", "cal", "calc", "toe", "ank", "ankle", "fmh", "vmh", "mt1",
+                        "mt2", "mt5", "mth1", "mth5", "midfoot", "fo", "to"}) {
+    if (word == m) {
       return true;
     }
   }
   return c.find("toe") != std::string::npos;
+}
+
+// Whether `label` is a foot marker's: a side prefix, then a foot marker code.
+bool is_side_foot_label(const std::string& label, char* side = nullptr) {
+  const auto [n, m] = side_prefix(label);
+  if (side != nullptr) {
+    *side = m;
+  }
+  return n > 0 && is_foot_marker_code(label.substr(n));
 }
 
 }  // namespace
@@ -78,17 +95,33 @@ std::vector<char> objects_with_children(const Take& take) {
   return has_children;
 }
 
-// Whether object i is a foot marker or segment of `side` of `subject` (foot_parts): without
-// parent or children, no prop, no foot of its own.
+// Whether object i is a marker or segment of no hierarchy (as a C3D or TRC file's are), no
+// prop.
+bool is_loose(const Take& take, std::size_t i, const std::vector<char>& has_children) {
+  const Object& o = take.objects[i];
+  return !o.parent && !has_children[i] && !o.prop;
+}
+
+// Whether object i is a foot marker or segment of `side` of `subject` (foot_parts): loose,
+// its label a side prefix and a foot marker code ("LHEE", "R.Ankle.Lat").
 bool is_side_foot_marker(const Take& take, std::size_t i, const std::vector<char>& has_children,
                          const std::string& subject, char side) {
-  const Object& o = take.objects[i];
-  if (o.parent || has_children[i] || o.prop || is_foot_top(o.name)) {
+  if (!is_loose(take, i, has_children)) {
     return false;
   }
-  const auto [s, l] = subject_and_label(o.name);
-  const auto [n, m] = side_prefix(l);
-  return s == subject && n > 0 && m == side && is_foot_marker_code(l.substr(n));
+  const auto [s, l] = subject_and_label(take.objects[i].name);
+  char m = 0;
+  return s == subject && is_side_foot_label(l, &m) && m == side;
+}
+
+// Whether object i is a foot of its own (feet_of): named with foot or ankle, under no parent
+// so named, and not a loose foot marker.
+bool is_foot_of_its_own(const Take& take, std::size_t i, const std::vector<char>& has_children) {
+  const Object& o = take.objects[i];
+  if (!is_foot_top(o.name) || (o.parent && is_foot_top(take.objects[*o.parent].name))) {
+    return false;
+  }
+  return !(is_loose(take, i, has_children) && is_side_foot_label(subject_and_label(o.name).second));
 }
 
 // foot_parts, with objects_with_children(take).
@@ -118,7 +151,7 @@ std::vector<FootSummary> feet_of(const Take& take) {
   std::set<std::pair<std::string, char>> sided;  // the subjects' sides with a foot segment
   for (std::size_t f = 0; f < take.objects.size(); ++f) {
     const Object& o = take.objects[f];
-    if (!is_foot_top(o.name) || (o.parent && is_foot_top(take.objects[*o.parent].name))) {
+    if (!is_foot_of_its_own(take, f, has_children)) {
       continue;
     }
     FootSummary foot;

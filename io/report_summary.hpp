@@ -64,22 +64,26 @@ bool is_foot_name(const std::string& name);
 // The parts of foot `foot` (an object index): it and everything under it (toes); and, for a
 // foot named with its side (name_side: "LFOOT_CGM_2.4", "RightFoot", "Foot_L"), the objects without
 // parent or children, and no props, of the same subject (the label before a colon) named with that
-// side and a foot marker or segment of the gait-lab marker sets (Plug-in Gait, CGM): HEE, HEEL,
-// CAL, TOE, ANK, FMH, VMH, MT1, MT2, MT5, FO, TO, or any name with TOE ("LTOES_CGM_2.4O"): a C3D
-// file's markers and model segments, which have no hierarchy. In take order.
+// side (a prefix: "L", "Right", OpenSim's "R.") and a foot marker or segment of the gait-lab and
+// OpenSim marker sets, the first word after the side (up to '.', '_' or '-') one of HEE, HEEL,
+// CAL, CALC, TOE, ANK, ANKLE, FMH, VMH, MT1, MT2, MT5, MTH1, MTH5, MIDFOOT, FO, TO (any case),
+// or any name with TOE ("LTOES_CGM_2.4O", "R.Toe.Tip"): a C3D or TRC file's markers and model
+// segments, which have no hierarchy. In take order.
 std::vector<std::size_t> foot_parts(const Take& take, std::size_t foot);
 
-// The side a name gives after its subject ("LFOOT_CGM_2.4", "Daphnee:RHEE", "RightFoot": L
-// or R then a capital, or Left or Right in any case; else "Foot_L", "foot.l", "calcn_r": L
-// or R in any case after a final '_', '.' or '-'): 'L', 'R', or 0 for none.
+// The side a name gives after its subject ("LFOOT_CGM_2.4", "Daphnee:RHEE", "RightFoot",
+// "R.Heel", "l_foot": L or R then a capital, Left or Right in any case, or L or R in any case
+// then '.', '_' or '-'; else "Foot_L", "foot.l", "calcn_r": L or R in any case after a final
+// '_', '.' or '-'): 'L', 'R', or 0 for none.
 char name_side(const std::string& name);
 
 // The feet of a take, without their footprints: the objects whose name contains "foot" or
-// "ankle" (any case) and whose parent's does not, with foot_parts, in take order; then, per
+// "ankle" (any case) and whose parent's does not, but for foot markers without hierarchy
+// ("R.Ankle.Lat", "L.Midfoot.Sup": foot_parts), with foot_parts, in take order; then, per
 // subject and side for which no such foot has the side in its name, the side's foot markers
 // and segments (as foot_parts finds them) as one foot named "left foot" or "right foot"
-// (after "subject:" when they have one), its object the first of them: a C3D file of
-// markers only (LHEE, LTOE, LMT5...).
+// (after "subject:" when they have one), its object the first of them: a C3D or TRC file of
+// markers only (LHEE, LTOE, LMT5...; OpenSim's R.Heel, R.Toe.Tip...).
 std::vector<FootSummary> feet_of(const Take& take);
 
 // Whether object i is `ancestor` or lies under it.

@@ -79,10 +79,14 @@ TEST(FootParts, NamesGiveTheirSideByPrefixOrSuffix) {
   EXPECT_EQ(name_side("Foot_L"), 'L');
   EXPECT_EQ(name_side("foot.r"), 'R');
   EXPECT_EQ(name_side("calcn_r"), 'R');
+  EXPECT_EQ(name_side("R.Heel"), 'R');  // OpenSim's marker sets
+  EXPECT_EQ(name_side("l_foot"), 'L');
+  EXPECT_EQ(name_side("L-Toe"), 'L');
   EXPECT_EQ(name_side("Hips"), 0);
   EXPECT_EQ(name_side("Lfoot"), 0);  // L then a small letter: a word, not a side
   EXPECT_EQ(name_side("Foot_X"), 0);
   EXPECT_EQ(name_side("_L"), 0);
+  EXPECT_EQ(name_side("L."), 0);
   // A suffix-named foot takes its side's markers too.
   const Take take = markers({"Foot_L", "LHEE"});
   EXPECT_EQ(names(take, foot_parts(take, 0)), (std::vector<std::string>{"Foot_L", "LHEE"}));
@@ -120,6 +124,32 @@ TEST(FootParts, MarkersAloneMakeAFootPerSubjectAndSide) {
   EXPECT_EQ(feet[2].foot, "Ann:right foot");
   EXPECT_EQ(name_side(feet[1].foot), 'L');
   EXPECT_EQ(name_side(feet[2].foot), 'R');
+}
+
+// OpenSim's marker sets (Gait2392: R.Heel, R.Toe.Tip, R.Midfoot.Sup, R.Ankle.Lat...), as a
+// TRC file gives them: each side's foot markers are one foot, an ankle or midfoot marker no
+// foot of its own; knee and shank markers are no part of it.
+TEST(FootParts, OpenSimMarkerNamesMakeAFootPerSide) {
+  const Take take = markers({"R.Knee.Lat", "R.Ankle.Lat", "R.Ankle.Med", "R.Heel", "R.Midfoot.Sup",
+                             "R.Midfoot.Lat", "R.Toe.Tip", "L.Shank.Front", "L.Heel", "L.Toe.Tip",
+                             "L.MT5", "V.Sacral"});
+  const std::vector<FootSummary> feet = feet_of(take);
+  ASSERT_EQ(feet.size(), 2u);
+  EXPECT_EQ(feet[0].foot, "right foot");
+  EXPECT_EQ(names(take, feet[0].parts),
+            (std::vector<std::string>{"R.Ankle.Lat", "R.Ankle.Med", "R.Heel", "R.Midfoot.Sup",
+                                      "R.Midfoot.Lat", "R.Toe.Tip"}));
+  EXPECT_EQ(feet[1].foot, "left foot");
+  EXPECT_EQ(names(take, feet[1].parts), (std::vector<std::string>{"L.Heel", "L.Toe.Tip", "L.MT5"}));
+  // A model segment of the foot keeps them, as a C3D file's does.
+  const Take with_segment = markers({"R.Heel", "RFOOT", "R.Toe.Tip"});
+  ASSERT_EQ(feet_of(with_segment).size(), 1u);
+  EXPECT_EQ(names(with_segment, feet_of(with_segment)[0].parts),
+            (std::vector<std::string>{"R.Heel", "RFOOT", "R.Toe.Tip"}));
+  // In a hierarchy, an ankle joint is still a foot of its own.
+  const Take skeleton = named({{"Hips", std::nullopt}, {"L_Ankle", 0}, {"L_Foot", 1}});
+  ASSERT_EQ(feet_of(skeleton).size(), 1u);
+  EXPECT_EQ(feet_of(skeleton)[0].foot, "L_Ankle");
 }
 
 }  // namespace

@@ -119,7 +119,9 @@ TEST(GaitEvents, FootStrikesAndFootOffsBoundTheFeetsConstraints) {
 }
 
 // The same walk with its markers alone, as a lab without the model's outputs has it: the
-// heel, toe, metatarsal and ankle markers of each side make that side's foot (feet_of).
+// heel, toe, metatarsal and ankle markers of each side make that side's foot (feet_of). Also
+// with the markers named as OpenSim's marker sets name them (L.Heel, L.Toe.Tip, L.MT5,
+// L.Ankle.Lat...), as a TRC file for OpenSim gives them: the same feet and events.
 TEST(GaitEvents, MarkersAloneGiveTheLabelledEvents) {
   STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
   Take take = load_take({dir + "/c3dorg_pyCGM2_CGM24_Walking01_events.c3d"});
@@ -134,19 +136,44 @@ TEST(GaitEvents, MarkersAloneGiveTheLabelledEvents) {
   take.objects.erase(std::remove_if(take.objects.begin(), take.objects.end(), segment),
                      take.objects.end());
   ASSERT_EQ(take.objects.size(), 28u);  // the markers
+  Take opensim = take;
+  const std::vector<std::pair<std::string, std::string>> renames = {
+      {"HEE", "Heel"}, {"TOE", "Toe.Tip"},  {"ANK", "Ankle.Lat"},   {"FMH", "MT1"},
+      {"VMH", "MT5"},  {"KNE", "Knee.Lat"}, {"THI", "Thigh.Upper"}, {"TIB", "Shank.Upper"},
+      {"ASI", "ASIS"}, {"PSI", "PSIS"}};
+  std::size_t renamed = 0;
+  for (Object& o : opensim.objects) {
+    for (const auto& [code, name] : renames) {
+      if (o.name.size() == 4 && o.name.substr(1) == code) {
+        o.name = o.name.substr(0, 1) + "." + name;
+        ++renamed;
+      }
+    }
+  }
+  EXPECT_GE(renamed, 20u);
   DetectionSettings settings;
   settings.references = {"world"};
-  const Detection d = detect_constraints(take, settings);
-  const ReportSummary summary = summarize(take, d.constraints);
-  ASSERT_EQ(summary.feet.size(), 2u);
-  EXPECT_EQ(summary.feet[0].foot, "left foot");
-  EXPECT_EQ(summary.feet[1].foot, "right foot");
-  const std::vector<LabelledEventMatch> matches =
-      match_labelled_events(take, gait_events(summary.feet, take.frames));
+  const auto events = [&](const Take& t) {
+    const Detection d = detect_constraints(t, settings);
+    const ReportSummary summary = summarize(t, d.constraints);
+    EXPECT_EQ(summary.feet.size(), 2u);
+    std::vector<std::size_t> parts;
+    for (const FootSummary& f : summary.feet) {
+      parts.insert(parts.end(), f.parts.begin(), f.parts.end());
+      parts.push_back(t.objects.size());  // between the feet
+    }
+    return std::make_pair(match_labelled_events(t, gait_events(summary.feet, t.frames)), parts);
+  };
+  const auto [matches, parts] = events(take);
+  const auto [opensim_matches, opensim_parts] = events(opensim);
+  EXPECT_EQ(opensim_parts, parts);
   ASSERT_EQ(matches.size(), 17u);
+  ASSERT_EQ(opensim_matches.size(), 17u);
   long worst = 0, total = 0;
-  for (const LabelledEventMatch& m : matches) {
+  for (std::size_t k = 0; k < matches.size(); ++k) {
+    const LabelledEventMatch& m = matches[k];
     ASSERT_TRUE(m.found);
+    EXPECT_EQ(opensim_matches[k].found, m.found);
     const LabelledEvent& e = take.labelled_events[m.labelled];
     const long error = static_cast<long>(*m.found) - static_cast<long>(*e.frame);
     std::printf("%s %s at frame %zu: found %+ld frames\n", e.context.c_str(), e.label.c_str(),
