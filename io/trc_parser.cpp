@@ -308,6 +308,10 @@ class Parser {
 }  // namespace
 
 C3dFile parse_trc(std::string_view text, const std::string& path) {
+  // A UTF-8 byte order mark, as Windows tools write one, is no part of the first line.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") {
+    text.remove_prefix(3);
+  }
   return Parser(text, path).parse();
 }
 

@@ -22,8 +22,8 @@
 
 namespace stillpoint {
 
-// Parses the text of a TRC file (LF, CRLF or CR line ends). `path` is used in error messages
-// only. The result has:
+// Parses the text of a TRC file (LF, CRLF or CR line ends; a UTF-8 byte order mark skipped). `path`
+// is used in error messages only. The result has:
 // - labels: the marker names of the fourth line, trimmed, in order; a marker the line does
 //   not name (NumMarkers counts more) is "marker<N>", 1-based;
 // - rate: DataRate (CameraRate when DataRate is absent), frames per second;

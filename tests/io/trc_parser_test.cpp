@@ -32,6 +32,9 @@ const char* const kOpenSimStyle =
 
 TEST(TrcParser, ReadsOpenSimsLayout) {
   const C3dFile f = parse_trc(kOpenSimStyle, "walk.trc");
+  // With a UTF-8 byte order mark, as Windows tools write one: the same.
+  EXPECT_EQ(parse_trc("\xEF\xBB\xBF" + std::string(kOpenSimStyle), "walk.trc").positions.size(),
+            f.positions.size());
   EXPECT_EQ(f.path, "walk.trc");
   ASSERT_EQ(f.labels, (std::vector<std::string>{"LHEE", "RTOE"}));
   EXPECT_TRUE(f.derived.empty());
