@@ -96,6 +96,7 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err, bool 
       try {
         LoadOptions load;
         load.unit = o.unit;
+        load.fps = o.fps;
         load.clip = clip;
         load.threads = per_take;
         const Take take = load_take(takes[i], load);

@@ -19,7 +19,8 @@ struct BatchOptions {
   std::size_t shard = 0;            // this shard, 0-based
   std::size_t shards = 1;           // number of shards
   std::optional<Unit> unit;
-  std::string clip;  // glTF and FBX: LoadOptions::clip
+  std::optional<double> fps;  // LoadOptions::fps
+  std::string clip;           // glTF and FBX: LoadOptions::clip
   // glTF and FBX: every clip a take of its own, one line each: the take as read by default,
   // then the take read with each clip it did not read (`--clip N`, N its number in the file).
   bool every_clip = false;

@@ -44,6 +44,7 @@ struct TakeArgs {
   std::vector<std::string> files;
   std::string unit;
   std::string clip;
+  std::optional<double> fps;
   std::string format = "text";
   std::string output;
   std::string html;
@@ -55,6 +56,13 @@ void add_unit_option(CLI::App& cmd, std::string& unit) {
                  "length unit of the files: " + unit_choices() +
                      " (cmu = 1/0.45 inch); guessed from the skeleton's size when absent")
       ->check(CLI::IsMember({"m", "dm", "cm", "mm", "in", "cmu"}));
+}
+
+void add_fps_option(CLI::App& cmd, std::optional<double>& fps) {
+  cmd.add_option("--fps", fps,
+                 "frames per second of the files, in place of the rate they give (for files "
+                 "that state a wrong one; frames are timed anew, not resampled)")
+      ->check(CLI::Range(1.0 / kMaxFrameTime, 1.0 / kMinFrameTime));
 }
 
 void add_clip_option(CLI::App& cmd, std::string& clip) {
@@ -84,6 +92,7 @@ void add_take_args(CLI::App& cmd, TakeArgs& args) {
          "and a folder stands for the take files in it")
       ->required();
   add_unit_option(cmd, args.unit);
+  add_fps_option(cmd, args.fps);
   add_clip_option(cmd, args.clip);
   cmd.add_option("-o,--output", args.output, "write the report to this file instead of stdout");
   cmd.add_option("--threads", args.threads,
@@ -99,6 +108,7 @@ std::optional<Unit> unit_of(const std::string& name) {
 LoadOptions load_options(const TakeArgs& args) {
   LoadOptions o;
   o.unit = unit_of(args.unit);
+  o.fps = args.fps;
   o.clip = args.clip;
   o.threads = args.threads;
   return o;
@@ -311,6 +321,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                     "every file a take of its own (default: a prop's BVH file joins the hand or "
                     "body files of its folder with its frame count)");
     add_unit_option(*batch, batch_unit);
+    add_fps_option(*batch, batch_options.fps);
     add_clip_option(*batch, batch_options.clip);
     batch->add_flag("--every-clip", batch_options.every_clip,
                     "glTF and FBX: every clip a take of its own, one line each (the take as read, "

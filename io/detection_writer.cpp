@@ -9,6 +9,7 @@
 
 #include "io/clip_listing.hpp"
 #include "io/file_cut_note.hpp"
+#include "io/frame_rate_note.hpp"
 #include "io/gait_events_writer.hpp"
 #include "io/json_text.hpp"
 #include "io/labelled_event_match.hpp"
@@ -67,6 +68,9 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
   t["file_first_frame"] = take.file_first_frame;
   t["fps"] = take.fps;
   t["frame_time"] = take.frame_time;
+  if (take.file_frame_time) {
+    t["file_frame_time"] = *take.file_frame_time;  // the rate was given
+  }
   t["unit"] = std::string(unit_name(take.unit));
   t["metres_per_unit"] = take.metres_per_unit;
   t["unit_guessed"] = take.unit_guessed;
@@ -183,9 +187,9 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
   for (std::size_t i = 0; i < take.files.size(); ++i) {
     out << (i ? "          " : "take      ") << take.files[i] << file_cut_note(take, i) << '\n';
   }
-  std::snprintf(line, sizeof line, "frames    %zu at %g fps (%.3f s)", take.frames, take.fps,
+  std::snprintf(line, sizeof line, "frames    %zu at %g fps (%.3f s", take.frames, take.fps,
                 take.duration());
-  out << line;
+  out << line << (take.file_frame_time ? "; " + frame_rate_note(take) : std::string()) << ')';
   if (take.file_first_frame != 0) {
     out << ", numbered from " << take.file_first_frame << " in the file";
   }

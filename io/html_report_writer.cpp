@@ -1,6 +1,7 @@
 #include "io/html_report_writer.hpp"
 #include "io/clip_listing.hpp"
 #include "io/file_cut_note.hpp"
+#include "io/frame_rate_note.hpp"
 #include "io/labelled_event_match.hpp"
 
 #include <algorithm>
@@ -262,7 +263,9 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
       << "<h1>stillpoint: " << escape(title) << "</h1>\n";
   out << "<h2>Take and settings</h2>\n<table id=\"settings\">\n"
       << "<tr><th>frames</th><td>" << take.frames << " at " << num(take.fps) << " fps ("
-      << num(take.duration()) << " s)</td></tr>\n"
+      << num(take.duration()) << " s"
+      << (take.file_frame_time ? "; " + escape(frame_rate_note(take)) : std::string())
+      << ")</td></tr>\n"
       << "<tr><th>unit</th><td>" << unit_name(take.unit) << " (" << num(take.metres_per_unit)
       << " m per unit; " << (take.unit_guessed ? "guessed: " : "") << escape(take.unit_reason)
       << ")</td></tr>\n";

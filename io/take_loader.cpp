@@ -222,6 +222,12 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
     } catch (const std::exception& e) {
       throw InputError(path, 0, std::string("cannot be read (") + e.what() + ")");
     }
+    if (options.fps) {
+      if (f == 0) {
+        take.file_frame_time = frame_time;
+      }
+      frame_time = 1.0 / *options.fps;
+    }
     if (!(frame_time >= kMinFrameTime && frame_time <= kMaxFrameTime)) {
       throw InputError(
           path, 0,

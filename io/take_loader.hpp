@@ -13,6 +13,12 @@ namespace stillpoint {
 struct LoadOptions {
   // The files' length unit; guessed from the skeleton (guess_unit) when absent.
   std::optional<Unit> unit;
+  // Frames per second of every file, in place of the rate the files give (a BVH Frame Time, a
+  // C3D or TRC rate, the grid of glTF and FBX key times): for files that state a wrong one
+  // (converters that write 120 fps for a 60 fps capture). Frames are not resampled, only timed
+  // anew; a C3D file's labelled events keep the frames of their times at the file's own rate.
+  // Must be within 1 / kMaxFrameTime and 1 / kMinFrameTime.
+  std::optional<double> fps;
   // Threads for reading and posing large BVH files (0: one per CPU); results do not depend
   // on it.
   std::size_t threads = 0;
@@ -46,7 +52,8 @@ bool same_take_length(std::size_t a, std::size_t b);
 // own skeletons (guess_unit over the BVH files alone) would be over 3 times too large or too small
 // in it (then they are in the unit guess_unit finds; a BVH file with only props is taken to be in
 // the declared unit); else guessed from the skeleton (BVH). Its up axis: the first that a C3D or
-// FBX file declares. All files must have the same frame rate (frame times that snap to the same
+// FBX file declares. Its rate: options.fps when given (Take::file_frame_time keeps the first
+// file's own); otherwise all files must have the same frame rate (frame times that snap to the same
 // whole rate, or differ by at most a relative 1e-6) and frame counts that are one take's
 // (same_take_length, between the shortest and the longest); otherwise InputError names the file
 // that differs. The take is then the files' common first frames: the longer files are cut

@@ -9,6 +9,7 @@
 
 #include "io/clip_listing.hpp"
 #include "io/file_cut_note.hpp"
+#include "io/frame_rate_note.hpp"
 #include "io/json_text.hpp"
 #include "kernel/ascii.hpp"
 
@@ -43,7 +44,8 @@ void write_take_summary_text(std::ostream& out, const Take& take) {
     out << " (the file numbers them from " << take.file_first_frame << ")";
   }
   out << '\n'
-      << "fps:      " << take.fps << " (frame time " << take.frame_time << " s)\n"
+      << "fps:      " << take.fps << " (frame time " << take.frame_time << " s"
+      << (take.file_frame_time ? "; " + frame_rate_note(take) : std::string()) << ")\n"
       << "duration: " << std::fixed << std::setprecision(3) << take.duration() << " s\n";
   out.flags(flags);
   out << "unit:     " << unit_name(take.unit) << " (" << take.metres_per_unit << " m per unit; "
@@ -99,6 +101,9 @@ void write_take_summary_json(std::ostream& out, const Take& take) {
   j["file_first_frame"] = take.file_first_frame;
   j["fps"] = take.fps;
   j["frame_time"] = take.frame_time;
+  if (take.file_frame_time) {
+    j["file_frame_time"] = *take.file_frame_time;  // the rate was given
+  }
   j["duration"] = take.duration();
   j["unit"] = std::string(unit_name(take.unit));
   j["metres_per_unit"] = take.metres_per_unit;

@@ -97,8 +97,11 @@ struct Take {
   // numbered from there, often 1) or a TRC file's first Frame#; 0 for BVH and glTF. Frames
   // are 0-based everywhere else.
   std::size_t file_first_frame = 0;
-  double frame_time = 0.0;  // seconds, as written in the file(s)
+  double frame_time = 0.0;  // seconds, as written in the file(s), or 1 / the rate given
   double fps = 0.0;         // frames per second; see fps_from_frame_time
+  // When the rate was given (LoadOptions::fps) in place of the files' own: the first file's
+  // own frame time, seconds, as written (which may be any number).
+  std::optional<double> file_frame_time;
   Unit unit = Unit::m;
   double metres_per_unit = 1.0;
   bool unit_guessed = false;

@@ -47,6 +47,13 @@ cli_test(clip_not_in_file 1 ARGS info --clip Run ${actions}
          ERR "^stillpoint: error: [^\n]*all_actions_blender.fbx: no animation 'Run', expected the name or the number \\(1 to 3\\) of one of its animations: '[^']*BallAction', '[^']*', 'Ball.BallAction'\n?$")
 cli_test(clip_of_a_bvh_take 1 ARGS info --clip 1 ${take}
          ERR "^stillpoint: error: [^\n]*start_walk_stop.bvh: has no animation clips, expected a glTF or FBX file for --clip [^\n]*\n?$")
+# A rate given in place of the file's (--fps): the reports say so, the JSON keeps the file's.
+cli_test(info_fps_given 0 ARGS info --fps 60 ${take}
+         OUT "fps:      60 \\(frame time 0.0166667 s; rate given, the files say 0.0083333 s per frame\\)\n")
+cli_test(detect_json_fps_given 0 ARGS detect --format json --fps 60 ${take}
+         OUT "\"fps\":60.0,\"frame_time\":0.016666666666666666,\"file_frame_time\":0.0083333,")
+cli_test(fps_out_of_range 2 ARGS detect --fps 0 ${take}
+         ERR "^stillpoint: error: --fps: Value 0 not in range [^\n]*; see stillpoint detect --help\n$")
 cli_test(help 0 ARGS --help OUT "Usage")
 cli_test(info_help 0 ARGS info --help OUT "Examples")
 cli_test(detect_help 0 ARGS detect --help OUT "Examples")

@@ -360,6 +360,25 @@ TEST(TakeLoader, FilesThatDoNotShareAClockAreRejected) {
   }
 }
 
+// A rate given in place of the files' own (LoadOptions::fps): every file is timed anew, so
+// files that state other rates are one take; the take keeps the first file's own frame time.
+TEST(TakeLoader, AGivenRateTimesEveryFileAnew) {
+  const TempFile a(small_bvh(), "a.bvh");  // 0.0333333 s per frame
+  std::string faster = small_bvh();
+  faster.replace(faster.find("0.0333333"), 9, "0.0166667");
+  const TempFile b(faster, "b.bvh");
+  LoadOptions options;
+  options.unit = Unit::cm;
+  options.fps = 24.0;
+  const Take take = load_take({a.path(), b.path()}, options);
+  EXPECT_EQ(take.fps, 24.0);
+  EXPECT_EQ(take.frame_time, 1.0 / 24.0);
+  EXPECT_EQ(take.file_frame_time, 0.0333333);
+  EXPECT_EQ(take.objects.size(), 4u);
+  EXPECT_FALSE(load_take({a.path()}, {Unit::cm}).file_frame_time);
+  EXPECT_THROW(load_take({a.path(), b.path()}, {Unit::cm}), InputError);
+}
+
 TEST(TakeLoader, FilesAFewFramesApartAreCutToTheirCommonFrames) {
   EXPECT_TRUE(same_take_length(4000, 4000));
   EXPECT_TRUE(same_take_length(4000, 3960));

@@ -6,12 +6,16 @@
 //   rate (the bundled take at 120 fps; the GAMES-105 walk at 100 fps, skipped when
 //   ../shared is absent). Exactly the same is not to be had: a quarter of the frames is other
 //   data, with other samples of the creep and the roll of each stance;
+// - a file that states twice its rate, read with its true rate given (LoadOptions::fps),
+//   gives the constraints of the file that states it;
 // - the markers of a C3D file written as TRC give the same constraints, geometry and all
 //   (the shared gait walk and Vicon box, skipped when ../shared is absent).
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -138,6 +142,28 @@ TEST(RealTakeInvariance, FrameRateKeepsFootCoverageOfTheBundledTake) {
 TEST(RealTakeInvariance, FrameRateKeepsFootCoverageOfTheGames105Walk) {
   STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
   expect_frame_rate_keeps_foot_coverage(load_take({dir + "/games105_walk_and_turn_left.bvh"}));
+}
+
+// Converters write a wrong rate (cgspeed's 120 fps for a 60 fps capture): the bundled take
+// stating 240 fps gives other constraints (every speed doubled), and with its 120 fps given,
+// those of the bundled take.
+TEST(RealTakeInvariance, AGivenRateUndoesAWrongOneInTheFile) {
+  std::ifstream in(test::bundled_take(), std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find("Frame Time: .0083333");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 20, "Frame Time: .0041667");
+  const test::TempFile fast(text, "fast.bvh");
+  const Detection d0 = detect_constraints(load_take({test::bundled_take()}), {});
+  const Take stated = load_take({fast.path()});
+  EXPECT_EQ(stated.fps, 240.0);
+  const Detection wrong = detect_constraints(stated, {});
+  EXPECT_NE(wrong.constraints.size(), d0.constraints.size());
+  LoadOptions options;
+  options.fps = 120.0;
+  const Take given = load_take({fast.path()}, options);
+  EXPECT_EQ(given.fps, 120.0);
+  expect_same_constraints(d0, detect_constraints(given, {}), "its rate given");
 }
 
 // A C3D file's markers and the same markers in a TRC file (as converters write it: markers
