@@ -86,10 +86,9 @@ std::string whole_number(const std::string& text) {
 }
 
 void add_take_args(CLI::App& cmd, TakeArgs& args) {
-  cmd.add_option(
-         "files", args.files,
-         "take file(s): BVH, C3D, TRC, FBX or glTF (.glb, .gltf); several files form one take, "
-         "and a folder stands for the take files in it")
+  cmd.add_option("files", args.files,
+                 "take file(s): BVH, C3D, TRC, AMC (with its ASF), FBX or glTF (.glb, .gltf); "
+                 "several files form one take, and a folder stands for the take files in it")
       ->required();
   add_unit_option(cmd, args.unit);
   add_fps_option(cmd, args.fps);
@@ -308,9 +307,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     batch = app.add_subcommand(
         "batch", "detect every take of folders or files in parallel, one JSON line per take");
     batch
-        ->add_option(
-            "inputs", batch_options.inputs,
-            "take files and folders (searched recursively for .bvh, .c3d, .trc, .fbx, .glb, .gltf)")
+        ->add_option("inputs", batch_options.inputs,
+                     "take files and folders (searched recursively for .bvh, .c3d, .trc, .amc, "
+                     ".fbx, .glb, .gltf)")
         ->required();
     batch->add_option("-o,--output", batch_options.output, "JSON Lines output (default stdout)");
     batch->add_option("-j,--jobs", batch_options.jobs, "parallel takes (default: all cores)")

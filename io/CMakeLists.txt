@@ -5,6 +5,8 @@ add_library(stillpoint_io STATIC
   c3d_objects.cpp
   c3d_parser.cpp
   trc_parser.cpp
+  acclaim_parser.cpp
+  acclaim_objects.cpp
   clip_listing.cpp
   constraint_csv_writer.cpp
   contact_comparison.cpp

@@ -5,24 +5,12 @@
 
 #include <Eigen/Geometry>
 
+#include "kernel/axis_rotation.hpp"
 #include "kernel/parallel_for.hpp"
 #include "kernel/sincos_degrees.hpp"
 
 namespace stillpoint {
 namespace {
-
-// r = r * (rotation about coordinate axis `axis` by an angle of sine s and cosine c). Only
-// the two columns the rotation mixes change: the full 3x3 product's other terms are exact
-// zeros and ones.
-void rotate_about_axis(Eigen::Matrix3d& r, int axis, SinCos sc) {
-  // Rx mixes columns (1, 2), Ry (2, 0), Rz (0, 1): column i' = c i + s j, j' = c j - s i.
-  const int i = axis == 0 ? 1 : axis == 1 ? 2 : 0;
-  const int j = axis == 0 ? 2 : axis == 1 ? 0 : 1;
-  const Eigen::Vector3d ci = r.col(i);
-  const Eigen::Vector3d cj = r.col(j);
-  r.col(i) = sc.cos * ci + sc.sin * cj;
-  r.col(j) = sc.cos * cj - sc.sin * ci;
-}
 
 // bvh_local_transform with the sine and cosine of channel value k from sincos_of(k).
 // A zero angle is the identity, and is skipped: exactly the same matrix (but for the sign of

@@ -61,6 +61,9 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
   j["schema"] = "stillpoint/1";
   Json t;
   t["files"] = take.files;
+  if (!take.skeleton_files.empty()) {
+    t["skeleton_files"] = take.skeleton_files;  // ASF files of AMC takes
+  }
   t["frames"] = take.frames;
   if (take.files_cut()) {
     t["file_frames"] = take.file_frames;  // files cut to the take's common first frames
@@ -187,9 +190,12 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
   for (std::size_t i = 0; i < take.files.size(); ++i) {
     out << (i ? "          " : "take      ") << take.files[i] << file_cut_note(take, i) << '\n';
   }
+  for (std::size_t i = 0; i < take.skeleton_files.size(); ++i) {
+    out << (i ? "          " : "skeleton  ") << take.skeleton_files[i] << '\n';
+  }
   std::snprintf(line, sizeof line, "frames    %zu at %g fps (%.3f s", take.frames, take.fps,
                 take.duration());
-  out << line << (take.file_frame_time ? "; " + frame_rate_note(take) : std::string()) << ')';
+  out << line << frame_rate_clause(take) << ')';
   if (take.file_first_frame != 0) {
     out << ", numbered from " << take.file_first_frame << " in the file";
   }

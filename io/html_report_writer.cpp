@@ -263,9 +263,7 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
       << "<h1>stillpoint: " << escape(title) << "</h1>\n";
   out << "<h2>Take and settings</h2>\n<table id=\"settings\">\n"
       << "<tr><th>frames</th><td>" << take.frames << " at " << num(take.fps) << " fps ("
-      << num(take.duration()) << " s"
-      << (take.file_frame_time ? "; " + escape(frame_rate_note(take)) : std::string())
-      << ")</td></tr>\n"
+      << num(take.duration()) << " s" << escape(frame_rate_clause(take)) << ")</td></tr>\n"
       << "<tr><th>unit</th><td>" << unit_name(take.unit) << " (" << num(take.metres_per_unit)
       << " m per unit; " << (take.unit_guessed ? "guessed: " : "") << escape(take.unit_reason)
       << ")</td></tr>\n";

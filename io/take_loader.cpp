@@ -10,6 +10,8 @@
 #include <sstream>
 #include <utility>
 
+#include "io/acclaim_file.hpp"
+#include "io/acclaim_objects.hpp"
 #include "io/bvh_file.hpp"
 #include "io/bvh_kinematics.hpp"
 #include "io/c3d_file.hpp"
@@ -40,7 +42,7 @@ std::string describe_frame_time_range() {
 bool is_take_file(const std::string& path) {
   const std::string ext = lower_extension(path);
   return ext == ".bvh" || ext == ".c3d" || ext == ".fbx" || ext == ".glb" || ext == ".gltf" ||
-         ext == ".trc";
+         ext == ".trc" || ext == ".amc";
 }
 
 bool same_frame_rate(double a, double b) {
@@ -113,7 +115,24 @@ std::vector<std::string> take_files(const std::vector<std::string>& inputs) {
 }
 
 Take load_take(const std::vector<std::string>& inputs, const LoadOptions& options) {
-  const std::vector<std::string> paths = take_files(inputs);
+  std::vector<std::string> paths = take_files(inputs);
+  // An ASF skeleton given with AMC motions is theirs (else each finds its own: asf_beside).
+  std::optional<std::string> skeleton;
+  for (auto it = paths.begin(); it != paths.end();) {
+    if (lower_extension(*it) != ".asf") {
+      ++it;
+      continue;
+    }
+    if (skeleton) {
+      throw InputError(*it, 0, "is a second ASF skeleton, expected one for the take's AMC files");
+    }
+    skeleton = *it;
+    it = paths.erase(it);
+  }
+  if (skeleton && std::none_of(paths.begin(), paths.end(),
+                               [](const std::string& p) { return lower_extension(p) == ".amc"; })) {
+    throw InputError(*skeleton, 0, "is an ASF skeleton, expected an AMC motion file with it");
+  }
   if (paths.empty()) {
     throw InputError("(no file)", 0, "expected at least one take file");
   }
@@ -141,6 +160,7 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
     const std::string ext = lower_extension(path);
     std::size_t frames = 0;
     double frame_time = 0.0;
+    bool rate_stated = true;  // AMC files state none
     // A reader's own checks throw InputError. Anything else a reader lets escape (a library's
     // exception on input they let through) is still this file's error, one line naming it.
     try {
@@ -167,6 +187,40 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
         }
         if (take.up.isZero()) {
           take.up = gltf.up;
+        }
+      } else if (ext == ".amc") {
+        const std::optional<std::string> asf = skeleton ? skeleton : asf_beside(path);
+        if (!asf) {
+          throw InputError(path, 0,
+                           "has no skeleton beside it, expected the ASF file of its folder (the "
+                           "only one, or " +
+                               std::filesystem::path(path).stem().string() +
+                               "'s subject's: 131.asf for 131_01.amc) or one given with it");
+        }
+        const AsfSkeleton asf_skeleton = read_asf(*asf);
+        if (std::find(take.skeleton_files.begin(), take.skeleton_files.end(), *asf) ==
+            take.skeleton_files.end()) {
+          take.skeleton_files.push_back(*asf);
+        }
+        const AmcMotion motion = read_amc(path, asf_skeleton);
+        frames = motion.frames;
+        frame_time = 1.0 / kAmcAssumedFps;
+        rate_stated = false;
+        per_file.push_back(acclaim_objects(asf_skeleton, motion, f));
+        if (!options.unit) {
+          const std::optional<Unit> unit = unit_of_metres(0.0254 / asf_skeleton.length_unit);
+          std::ostringstream reason;
+          reason << "ASF :units length " << asf_skeleton.length_unit << ", 1/"
+                 << asf_skeleton.length_unit << " inch";
+          if (!unit) {
+            throw InputError(*asf, 0,
+                             "its unit (" + reason.str() + ") is none of " + unit_choices() +
+                                 ", expected one of them (or give --unit)");
+          }
+          declare(f, *unit, reason.str());
+        }
+        if (f == 0) {
+          take.file_first_frame = motion.first_frame;
         }
       } else if (ext == ".c3d" || ext == ".trc") {
         // A TRC file reads into a C3D file's form: markers, rate, unit, first frame.
@@ -223,10 +277,12 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
       throw InputError(path, 0, std::string("cannot be read (") + e.what() + ")");
     }
     if (options.fps) {
-      if (f == 0) {
+      if (f == 0 && rate_stated) {
         take.file_frame_time = frame_time;
       }
       frame_time = 1.0 / *options.fps;
+    } else if (!rate_stated) {
+      take.frame_rate_assumed = true;
     }
     if (!(frame_time >= kMinFrameTime && frame_time <= kMaxFrameTime)) {
       throw InputError(

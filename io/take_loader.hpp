@@ -18,7 +18,7 @@ struct LoadOptions {
   // (converters that write 120 fps for a 60 fps capture). Frames are not resampled, only timed
   // anew; a C3D file's labelled events keep the frames of their times at the file's own rate.
   // Must be within 1 / kMaxFrameTime and 1 / kMinFrameTime.
-  std::optional<double> fps;
+  std::optional<double> fps{};
   // Threads for reading and posing large BVH files (0: one per CPU); results do not depend
   // on it.
   std::size_t threads = 0;
@@ -69,7 +69,10 @@ bool same_take_length(std::size_t a, std::size_t b);
 Take load_take(const std::vector<std::string>& paths, const LoadOptions& options = {});
 
 // The file types stillpoint reads, for messages.
-inline constexpr const char* kTakeFileTypes = ".bvh, .c3d, .trc, .fbx, .glb or .gltf";
+inline constexpr const char* kTakeFileTypes = ".bvh, .c3d, .trc, .amc, .fbx, .glb or .gltf";
+
+// The rate of AMC files, which state none: the CMU database's (LoadOptions::fps gives another).
+inline constexpr double kAmcAssumedFps = 120.0;
 
 // The take files (is_take_file) in `folder`, and with `recursive` in the folders under it,
 // sorted. Throws InputError when it cannot be listed.

@@ -39,13 +39,18 @@ void write_take_summary_text(std::ostream& out, const Take& take) {
   for (std::size_t i = 0; i < take.files.size(); ++i) {
     out << (i ? ", " : "") << take.files[i] << file_cut_note(take, i);
   }
-  out << '\n' << "frames:   " << take.frames;
+  out << '\n';
+  for (std::size_t i = 0; i < take.skeleton_files.size(); ++i) {
+    out << (i ? ", " : "skeleton: ") << take.skeleton_files[i]
+        << (i + 1 == take.skeleton_files.size() ? "\n" : "");
+  }
+  out << "frames:   " << take.frames;
   if (take.file_first_frame != 0) {
     out << " (the file numbers them from " << take.file_first_frame << ")";
   }
   out << '\n'
       << "fps:      " << take.fps << " (frame time " << take.frame_time << " s"
-      << (take.file_frame_time ? "; " + frame_rate_note(take) : std::string()) << ")\n"
+      << frame_rate_clause(take) << ")\n"
       << "duration: " << std::fixed << std::setprecision(3) << take.duration() << " s\n";
   out.flags(flags);
   out << "unit:     " << unit_name(take.unit) << " (" << take.metres_per_unit << " m per unit; "
@@ -94,6 +99,9 @@ void write_take_summary_text(std::ostream& out, const Take& take) {
 void write_take_summary_json(std::ostream& out, const Take& take) {
   nlohmann::ordered_json j;
   j["files"] = take.files;
+  if (!take.skeleton_files.empty()) {
+    j["skeleton_files"] = take.skeleton_files;  // ASF files of AMC takes
+  }
   j["frames"] = take.frames;
   if (take.files_cut()) {
     j["file_frames"] = take.file_frames;

@@ -12,6 +12,7 @@
 #include "io/coordinate_limit.hpp"
 #include "io/file_bytes.hpp"
 #include "io/input_error.hpp"
+#include "io/text_lines.hpp"
 #include "kernel/ascii.hpp"
 
 namespace stillpoint {
@@ -58,20 +59,7 @@ std::vector<std::string_view> cells(std::string_view line) {
     }
     return out;
   }
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && is_space(line[i])) {
-      ++i;
-    }
-    const std::size_t start = i;
-    while (i < line.size() && !is_space(line[i])) {
-      ++i;
-    }
-    if (i > start) {
-      out.push_back(line.substr(start, i - start));
-    }
-  }
-  return out;
+  return split_words(line, is_space);
 }
 
 // A number in full (a leading '+' allowed); nullopt otherwise. Out of double's range reads
@@ -100,32 +88,6 @@ std::optional<double> whole_number(std::string_view cell) {
   }
   return v;
 }
-
-// The lines of a text, numbered from 1; LF, CRLF and CR alone end a line.
-class Lines {
- public:
-  explicit Lines(std::string_view text) : text_(text) {}
-
-  bool next(std::string_view& line) {
-    if (pos_ >= text_.size()) {
-      return false;
-    }
-    const std::size_t end = text_.find_first_of("\r\n", pos_);
-    line = text_.substr(pos_, end == std::string_view::npos ? end : end - pos_);
-    pos_ = end == std::string_view::npos                                            ? text_.size()
-           : text_[end] == '\r' && end + 1 < text_.size() && text_[end + 1] == '\n' ? end + 2
-                                                                                    : end + 1;
-    ++number_;
-    return true;
-  }
-
-  std::size_t number() const { return number_; }  // of the last line read
-
- private:
-  std::string_view text_;
-  std::size_t pos_ = 0;
-  std::size_t number_ = 0;
-};
 
 class Parser {
  public:
@@ -298,7 +260,7 @@ class Parser {
     }
   }
 
-  Lines lines_;
+  TextLines lines_;
   std::string_view text_;
   const std::string& path_;
   std::size_t frames_ = 0;

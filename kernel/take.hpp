@@ -102,6 +102,10 @@ struct Take {
   // When the rate was given (LoadOptions::fps) in place of the files' own: the first file's
   // own frame time, seconds, as written (which may be any number).
   std::optional<double> file_frame_time;
+  // The files state no rate (AMC) and none was given: io's assumed one (kAmcAssumedFps).
+  bool frame_rate_assumed = false;
+  // The skeleton files (ASF) the AMC files were posed with, each once, in the order used.
+  std::vector<std::string> skeleton_files;
   Unit unit = Unit::m;
   double metres_per_unit = 1.0;
   bool unit_guessed = false;

@@ -26,6 +26,7 @@ add_executable(stillpoint_tests
   io/c3d_objects_test.cpp
   io/c3d_parser_test.cpp
   io/trc_parser_test.cpp
+  io/acclaim_test.cpp
   io/file_bytes_test.cpp
   io/input_error_test.cpp
   io/contact_labels_test.cpp

@@ -124,14 +124,14 @@ cli_test(compare_bad_report 1 ARGS compare @INPUT@ @INPUT@ INPUT "not json\n"
 cli_test(batch_missing 1 ARGS batch /nonexistent/folder ERR "/nonexistent/folder: no such file")
 # A folder of other files is an error, not a run of no takes that succeeds.
 cli_test(batch_no_takes 1 ARGS batch ${CMAKE_CURRENT_BINARY_DIR}/batch_no_takes INPUT "notes\n"
-         NAME notes.txt ERR "batch_no_takes: holds no .bvh, .c3d, .trc, .fbx, .glb or .gltf files, expected at least one take")
+         NAME notes.txt ERR "batch_no_takes: holds no .bvh, .c3d, .trc, .amc, .fbx, .glb or .gltf files, expected at least one take")
 # One file twice would be two copies of every object.
 cli_test(detect_file_twice 1 ARGS detect ${take} ${take}
          ERR "cmu_131_01_start_walk_stop.bvh: is given twice, expected each take file once")
 cli_test(bad_glb 1 ARGS info @INPUT@ NAME take.glb INPUT "glTF not really\n"
          ERR "take.glb: cannot read as glTF")
 cli_test(unsupported_type 1 ARGS info @INPUT@ NAME take.obj INPUT "x\n"
-         ERR "take.obj: unsupported file type '.obj', expected .bvh, .c3d, .trc, .fbx, .glb or .gltf")
+         ERR "take.obj: unsupported file type '.obj', expected .bvh, .c3d, .trc, .amc, .fbx, .glb or .gltf")
 # FBX goes through the same helper as glTF.
 cli_test(bad_fbx 1 ARGS info @INPUT@ NAME take.fbx INPUT "not an FBX file\n"
          ERR "^stillpoint: error: [^\n]*take.fbx: cannot read as FBX[^\n]*\n?$")
@@ -145,6 +145,17 @@ cli_test(info_trc 0 ARGS info @INPUT@ NAME take.trc INPUT "${trc_head}7\t0\t1\t2
          OUT "frames:   2 \\(the file numbers them from 7\\)\nfps:      100 [^\n]*\n[^\n]*\nunit:     mm [^\n]*Units of the TRC file[^\n]*\nobjects:  1\n  LHEE\n")
 cli_test(bad_trc 1 ARGS detect @INPUT@ NAME take.trc INPUT "${trc_head}7\t0\t1\t2\t3\n8\t0.01\t1\tz\t3\n"
          ERR "^stillpoint: error: [^\n]*take.trc:8: LHEE's Y is 'z', expected a number, or an empty cell or NaN for a marker not seen\n?$")
+# An AMC motion finds the ASF skeleton of its folder; the report names it and says the rate
+# is assumed. An ASF alone, or an AMC whose skeleton lacks a bone it names, is one line, exit 1.
+set(acclaim ${PROJECT_SOURCE_DIR}/tests/data/acclaim)
+cli_test(info_amc 0 ARGS info ${acclaim}/leg_01.amc
+         OUT "skeleton: [^\n]*acclaim/leg.asf\nframes:   2 \\(the file numbers them from 1\\)\nfps:      120 \\(frame time 0.00833333 s; no rate in the AMC files: 120 fps assumed, the CMU database's\\)\n")
+cli_test(detect_amc_fps_given 0 ARGS detect --fps 60 ${acclaim}/leg_01.amc
+         OUT "skeleton  [^\n]*acclaim/leg.asf\nframes    2 at 60 fps \\(0.017 s\\), numbered from 1 in the file\n")
+cli_test(asf_alone 1 ARGS info ${acclaim}/leg.asf
+         ERR "^stillpoint: error: [^\n]*leg.asf: is an ASF skeleton, expected an AMC motion file with it\n?$")
+cli_test(bad_amc 1 ARGS detect ${acclaim}/leg.asf @INPUT@ NAME walk.amc INPUT ":FULLY-SPECIFIED\n1\nroot 0 0 0 0 0 0\nlknee 1\n"
+         ERR "^stillpoint: error: [^\n]*walk.amc:4: names 'lknee', expected a frame number or a bone of [^\n]*leg.asf with dofs\n?$")
 # A NaN in a glTF buffer (tests/data/invalid, written for this test) is no JSON error: the
 # reader names the node and the key, and no report of NaN poses is written.
 cli_test(gltf_nan_key 1 ARGS detect ${PROJECT_SOURCE_DIR}/tests/data/invalid/box_nan_translation.gltf
@@ -160,7 +171,7 @@ cli_test(gltf_time_limit 1 ARGS info @INPUT@ INPUT "glTF" NAME input.glb
 cli_test(threads_option 0 ARGS detect --threads 1 ${take} OUT "cmu")
 # A folder is the take files in it; one without any is one line, exit 1.
 cli_test(folder_without_takes 1 ARGS detect ${CMAKE_CURRENT_SOURCE_DIR}
-         ERR "^stillpoint: error: [^\n]*tests/cli: is a folder without .bvh, .c3d, .trc, .fbx, .glb or .gltf files, expected a take\n?$")
+         ERR "^stillpoint: error: [^\n]*tests/cli: is a folder without .bvh, .c3d, .trc, .amc, .fbx, .glb or .gltf files, expected a take\n?$")
 cli_test(folder_of_one_take 0 ARGS info ${PROJECT_SOURCE_DIR}/tests/data OUT "frames:   994")
 cli_test(batch_one_file_per_take 0 ARGS batch --one-file-per-take ${take}
          ERR "1 take, 1 ok, 0 failed")
