@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace stillpoint::fuzz {
 
@@ -32,15 +33,25 @@ inline std::string write_file(const std::string& path, const char* bytes, std::s
 // escape as "PATH: cannot be read (...)", one line naming the file for the user, but a fault
 // of the reader here. (As the line's start only: a message may quote the input's bytes, and
 // libFuzzer learns the strings compared and writes them into its inputs.)
-inline void expect_exit_contract(int rc, const std::string& err, const std::string& path,
-                                 const char* command) {
+// With several files (an AMC and its ASF), the line names one of them.
+inline void expect_exit_contract(int rc, const std::string& err,
+                                 const std::vector<std::string>& paths, const char* command) {
   const bool one_line = !err.empty() && err.find('\n') == err.size() - 1;
-  const bool escaped = err.rfind("stillpoint: error: " + path + ": cannot be read (", 0) == 0;
-  if (rc == 0 || (rc == 1 && one_line && !escaped && err.find(path) != std::string::npos)) {
+  bool escaped = false, named = false;
+  for (const std::string& path : paths) {
+    escaped = escaped || err.rfind("stillpoint: error: " + path + ": cannot be read (", 0) == 0;
+    named = named || err.find(path) != std::string::npos;
+  }
+  if (rc == 0 || (rc == 1 && one_line && !escaped && named)) {
     return;
   }
   std::fprintf(stderr, "stillpoint %s: exit code %d, diagnostic:\n%s\n", command, rc, err.c_str());
   std::abort();
+}
+
+inline void expect_exit_contract(int rc, const std::string& err, const std::string& path,
+                                 const char* command) {
+  expect_exit_contract(rc, err, std::vector<std::string>{path}, command);
 }
 
 }  // namespace stillpoint::fuzz
