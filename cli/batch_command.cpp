@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -20,6 +21,7 @@
 #include "io/json_text.hpp"
 #include "io/take_grouping.hpp"
 #include "io/take_loader.hpp"
+#include "kernel/ascii.hpp"
 #include "kernel/parallel_for.hpp"
 #include "merge/detect_constraints.hpp"
 
@@ -52,12 +54,43 @@ std::vector<std::vector<std::string>> batch_takes(const std::vector<std::string>
   }
   std::sort(all.begin(), all.end());
   all.erase(std::unique(all.begin(), all.end()), all.end());
+  // ASF skeletons given beside AMC motions are no takes: each AMC take gets the one given from
+  // its folder, or the only one given (load_take; without, it finds its folder's).
+  std::vector<std::string> skeletons;
+  const bool any_amc = std::any_of(
+      all.begin(), all.end(), [](const std::string& p) { return lower_extension(p) == ".amc"; });
+  if (any_amc) {
+    for (auto it = all.begin(); it != all.end();) {
+      if (lower_extension(*it) == ".asf") {
+        skeletons.push_back(*it);
+        it = all.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+  const auto skeleton_for = [&](const std::string& amc) -> std::optional<std::string> {
+    const std::filesystem::path folder = std::filesystem::path(amc).parent_path();
+    for (const std::string& s : skeletons) {
+      if (std::filesystem::path(s).parent_path() == folder) {
+        return s;
+      }
+    }
+    return skeletons.size() == 1 ? std::optional<std::string>(skeletons[0]) : std::nullopt;
+  };
   std::vector<std::vector<std::string>> takes;
   if (group_files) {
     takes = group_take_files(all);
   } else {
     for (const std::string& path : all) {
       takes.push_back({path});
+    }
+  }
+  for (std::vector<std::string>& take : takes) {
+    if (take.size() == 1 && lower_extension(take[0]) == ".amc") {
+      if (const std::optional<std::string> s = skeleton_for(take[0])) {
+        take.push_back(*s);
+      }
     }
   }
   std::vector<std::vector<std::string>> mine;

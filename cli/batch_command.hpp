@@ -33,7 +33,9 @@ struct BatchOptions {
 // The takes of `inputs` (files as given; in folders, searched recursively, every take file,
 // is_take_file), each the files of one take (group_take_files, or one file each
 // without `group_files`), in a fixed order (sorted paths), then those of shard k of n: the
-// i-th take belongs to shard i mod n. Throws InputError for a missing input.
+// i-th take belongs to shard i mod n. ASF skeletons given with AMC motions are no takes: an
+// AMC take holds the ASF given from its folder, or the only one given. Throws InputError for
+// a missing input.
 std::vector<std::vector<std::string>> batch_takes(const std::vector<std::string>& inputs,
                                                   std::size_t shard, std::size_t shards,
                                                   bool group_files = true);

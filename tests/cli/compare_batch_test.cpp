@@ -312,5 +312,25 @@ TEST(Batch, APropFileAndTheHandsOfItsFolderAreOneTake) {
   EXPECT_NE(err.find("3 takes, 3 ok"), std::string::npos) << err;
 }
 
+// An ASF skeleton given with AMC motions is no take of its own: it poses the AMC of its folder,
+// or, given alone, every AMC given (one kept elsewhere than its motions).
+TEST(Batch, AnAsfGivenWithAmcMotionsPosesThem) {
+  const std::string data = std::string(STILLPOINT_TEST_DATA) + "/acclaim";
+  const std::string asf = data + "/leg.asf";
+  const std::string amc = data + "/leg_01.amc";
+  EXPECT_EQ(batch_takes({asf, amc}, 0, 1), (std::vector<std::vector<std::string>>{{amc, asf}}));
+  const test::TempFile moved(std::string(std::istreambuf_iterator<char>(std::ifstream(amc).rdbuf()),
+                                         std::istreambuf_iterator<char>()),
+                             "walk_01.amc");
+  EXPECT_EQ(batch_takes({asf, moved.path()}, 0, 1),
+            (std::vector<std::vector<std::string>>{{moved.path(), asf}}));
+  std::string out, err;
+  ASSERT_EQ(run_cli({"batch", asf, moved.path()}, &out, &err), kExitOk) << err;
+  EXPECT_EQ(nlohmann::json::parse(out)["take"]["skeleton_files"][0], asf);
+  EXPECT_NE(err.find("1 take, 1 ok"), std::string::npos) << err;
+  // Without it, the moved AMC has no skeleton beside it: a take that fails.
+  EXPECT_EQ(run_cli({"batch", moved.path()}, &out, &err), kExitInputError);
+}
+
 }  // namespace
 }  // namespace stillpoint
