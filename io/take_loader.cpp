@@ -227,7 +227,8 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
         const bool trc = ext == ".trc";
         C3dFile c3d = trc ? read_trc(path) : read_c3d(path);
         const char* unit_field = trc ? "the TRC header's Units" : "POINT:UNITS";
-        const std::optional<Unit> unit = options.unit ? options.unit : parse_unit(c3d.units);
+        const std::optional<Unit> unit =
+            options.unit ? options.unit : parse_declared_unit(c3d.units);
         if (!unit) {
           throw InputError(path, 0,
                            std::string(unit_field) + " is '" + c3d.units + "', expected one of " +

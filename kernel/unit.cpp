@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cassert>
+#include <string>
 #include <utility>
 
 namespace stillpoint {
@@ -64,6 +65,41 @@ std::optional<Unit> parse_unit(std::string_view name) {
   for (const auto& [u, n] : kNames) {
     if (n == name) {
       return u;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<Unit> parse_declared_unit(std::string_view name) {
+  while (!name.empty() && (name.front() == ' ' || name.front() == '\t')) {
+    name.remove_prefix(1);
+  }
+  while (!name.empty() && (name.back() == ' ' || name.back() == '\t')) {
+    name.remove_suffix(1);
+  }
+  std::string lower(name);
+  for (char& c : lower) {
+    c = c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+  }
+  if (const std::optional<Unit> u = parse_unit(lower)) {
+    return u;
+  }
+  static constexpr std::array<std::pair<std::string_view, Unit>, 5> kWords{{
+      {"metre", Unit::m},
+      {"decimetre", Unit::dm},
+      {"centimetre", Unit::cm},
+      {"millimetre", Unit::mm},
+      {"inch", Unit::in},
+  }};
+  for (const auto& [word, unit] : kWords) {
+    std::string meter(word);
+    if (meter.size() > 4 && meter.compare(meter.size() - 2, 2, "re") == 0) {
+      meter.replace(meter.size() - 2, 2, "er");
+    }
+    for (const std::string& w : {std::string(word), meter}) {
+      if (lower == w || lower == w + "s" || lower == w + "es") {
+        return unit;
+      }
     }
   }
   return std::nullopt;

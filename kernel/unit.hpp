@@ -30,6 +30,11 @@ std::optional<Unit> unit_of_metres(double metres);
 // Inverse of unit_name; std::nullopt for an unknown name.
 std::optional<Unit> parse_unit(std::string_view name);
 
+// A unit as a file names it (C3D POINT:UNITS, a TRC header's Units): parse_unit's names, and
+// the metric units and the inch spelled out, singular or plural, metre or meter ("MM",
+// "Millimeters", "meters", "inches"), blank space around it ignored; std::nullopt otherwise.
+std::optional<Unit> parse_declared_unit(std::string_view name);
+
 // "m|dm|cm|mm|in|cmu", for help texts and error messages.
 std::string unit_choices();
 

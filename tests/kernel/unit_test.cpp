@@ -33,5 +33,22 @@ TEST(Unit, NamesRoundTrip) {
   EXPECT_EQ(unit_choices(), "m|dm|cm|mm|in|cmu");
 }
 
+// Files name their unit in other spellings than the command line's.
+TEST(Unit, DeclaredNamesInOtherSpellings) {
+  EXPECT_EQ(parse_declared_unit("mm"), Unit::mm);
+  EXPECT_EQ(parse_declared_unit(" MM "), Unit::mm);
+  EXPECT_EQ(parse_declared_unit("Millimeters"), Unit::mm);
+  EXPECT_EQ(parse_declared_unit("millimetre"), Unit::mm);
+  EXPECT_EQ(parse_declared_unit("meters"), Unit::m);
+  EXPECT_EQ(parse_declared_unit("Metre"), Unit::m);
+  EXPECT_EQ(parse_declared_unit("centimeters"), Unit::cm);
+  EXPECT_EQ(parse_declared_unit("decimetres"), Unit::dm);
+  EXPECT_EQ(parse_declared_unit("inches"), Unit::in);
+  EXPECT_EQ(parse_declared_unit("inch"), Unit::in);
+  EXPECT_FALSE(parse_declared_unit("furlong"));
+  EXPECT_FALSE(parse_declared_unit("metres per second"));
+  EXPECT_FALSE(parse_declared_unit(""));
+}
+
 }  // namespace
 }  // namespace stillpoint
