@@ -1,10 +1,10 @@
 #include <algorithm>
-#include <charconv>
+#include <cassert>
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "io/acclaim_file.hpp"
@@ -33,14 +33,21 @@ std::vector<std::string_view> words(std::string_view line) {
   return split_words(line, blank);
 }
 
-std::optional<double> finite_number(std::string_view w) {
-  double v = 0.0;
-  const char* end = w.data() + w.size();
-  const auto [p, ec] = std::from_chars(w.data(), end, v);
-  if (ec != std::errc() || p != end || !std::isfinite(v)) {
-    return std::nullopt;
+// The words of the next line of `lines` that has any; false at the end of the text.
+bool next_words(TextLines& lines, std::vector<std::string_view>& w) {
+  std::string_view line;
+  while (lines.next(line)) {
+    w = words(line);
+    if (!w.empty()) {
+      return true;
+    }
   }
-  return v;
+  return false;
+}
+
+std::optional<double> finite_number(std::string_view w) {
+  const std::optional<double> v = word_number(w);
+  return v && std::isfinite(*v) ? v : std::nullopt;
 }
 
 // "XYZ", "zyx"...: the axes in order; nullopt unless a permutation of X, Y and Z.
@@ -122,17 +129,7 @@ class AsfParser {
     throw InputError(path_, lines_.number(), message);
   }
 
-  // The words of the next line that has any; false at the end of the text.
-  bool next_words(std::vector<std::string_view>& w) {
-    std::string_view line;
-    while (lines_.next(line)) {
-      w = words(line);
-      if (!w.empty()) {
-        return true;
-      }
-    }
-    return false;
-  }
+  bool next_words(std::vector<std::string_view>& w) { return stillpoint::next_words(lines_, w); }
 
   double number(std::string_view w, const char* what) const {
     const std::optional<double> v = finite_number(w);
@@ -288,7 +285,7 @@ class AsfParser {
         if (placed_.count(it->second) != 0) {
           fail("the hierarchy gives bone '" + it->first + "' two parents, expected one");
         }
-        placed_.insert({it->second, lines_.number()});
+        placed_.insert(it->second);
         children_[root ? bones_.size() : index_.at(parent)].push_back(it->second);
       }
     }
@@ -313,11 +310,8 @@ class AsfParser {
     while (!stack.empty()) {
       const auto [b, parent] = stack.back();
       stack.pop_back();
-      if (new_index[b] != bones_.size()) {
-        throw InputError(path_, placed_.at(b),
-                         "the hierarchy places bone '" + bones_[b].name +
-                             "' under itself, expected a tree from root");
-      }
+      // Each bone has one parent (read_hierarchy), so none is reached twice.
+      assert(new_index[b] == bones_.size());
       new_index[b] = order.size();
       order.push_back(b);
       parent_of[b] = parent;
@@ -344,7 +338,7 @@ class AsfParser {
   AsfSkeleton out_;
   std::vector<AcclaimBone> bones_;
   std::map<std::string, std::size_t> index_;
-  std::map<std::size_t, std::size_t> placed_;  // bone -> the hierarchy line that places it
+  std::set<std::size_t> placed_;                              // the bones the hierarchy has placed
   std::map<std::size_t, std::vector<std::size_t>> children_;  // bones_.size(): the root
 };
 
@@ -385,7 +379,6 @@ AmcMotion parse_amc(std::string_view text, const std::string& path, const AsfSke
   }
   bool degrees = true;
   TextLines lines(text);
-  std::string_view line;
   std::vector<char> seen;
   std::size_t frame_line = 0;
   const auto close_frame = [&]() {
@@ -401,11 +394,8 @@ AmcMotion parse_amc(std::string_view text, const std::string& path, const AsfSke
       }
     }
   };
-  while (lines.next(line)) {
-    const std::vector<std::string_view> w = words(line);
-    if (w.empty()) {
-      continue;
-    }
+  std::vector<std::string_view> w;
+  while (next_words(lines, w)) {
     if (w[0][0] == ':') {
       if (ascii_iequals(w[0], ":RADIANS")) {
         degrees = false;
@@ -417,8 +407,7 @@ AmcMotion parse_amc(std::string_view text, const std::string& path, const AsfSke
     const std::optional<double> frame_number = w.size() == 1 ? finite_number(w[0]) : std::nullopt;
     if (frame_number) {
       close_frame();
-      if (!(*frame_number >= 0.0 && *frame_number < 1e15) ||
-          std::floor(*frame_number) != *frame_number) {
+      if (!is_frame_number(*frame_number)) {
         throw InputError(path, lines.number(),
                          "frame number is " + quote_bytes(w[0]) + ", expected a whole number");
       }

@@ -40,9 +40,12 @@ void write_take_summary_text(std::ostream& out, const Take& take) {
     out << (i ? ", " : "") << take.files[i] << file_cut_note(take, i);
   }
   out << '\n';
-  for (std::size_t i = 0; i < take.skeleton_files.size(); ++i) {
-    out << (i ? ", " : "skeleton: ") << take.skeleton_files[i]
-        << (i + 1 == take.skeleton_files.size() ? "\n" : "");
+  if (!take.skeleton_files.empty()) {
+    out << "skeleton: ";
+    for (std::size_t i = 0; i < take.skeleton_files.size(); ++i) {
+      out << (i ? ", " : "") << take.skeleton_files[i];
+    }
+    out << '\n';
   }
   out << "frames:   " << take.frames;
   if (take.file_first_frame != 0) {

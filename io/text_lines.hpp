@@ -1,8 +1,12 @@
 #pragma once
-// Lines and words of the text formats read by hand (TRC, ASF, AMC).
+// Lines, words and numbers of the text formats read by hand (TRC, ASF, AMC).
 
+#include <charconv>
+#include <cmath>
 #include <cstddef>
+#include <optional>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 namespace stillpoint {
@@ -52,6 +56,29 @@ std::vector<std::string_view> split_words(std::string_view line, const Blank& bl
     }
   }
   return out;
+}
+
+// The number `word` spells in full, in std::from_chars' syntax (no leading '+'; nan and inf
+// read as such); beyond double's range, an infinity of its sign; nullopt for anything else.
+inline std::optional<double> word_number(std::string_view word) {
+  double v = 0.0;
+  const char* end = word.data() + word.size();
+  const auto [p, ec] = std::from_chars(word.data(), end, v);
+  if (p != end || word.empty()) {
+    return std::nullopt;
+  }
+  if (ec == std::errc::result_out_of_range) {
+    return word[0] == '-' ? -INFINITY : INFINITY;
+  }
+  return ec == std::errc() ? std::optional<double>(v) : std::nullopt;
+}
+
+// Frame numbers beyond this are no frame numbers (and first + rows stays exact in a double).
+constexpr double kMaxFrameNumber = 1e15;
+
+// Whether v is a frame number as files write them: whole, from 0 to kMaxFrameNumber.
+inline bool is_frame_number(double v) {
+  return v >= 0.0 && v <= kMaxFrameNumber && std::floor(v) == v;
 }
 
 }  // namespace stillpoint

@@ -1,12 +1,10 @@
 #include "io/trc_parser.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <optional>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "io/coordinate_limit.hpp"
@@ -19,8 +17,6 @@ namespace stillpoint {
 namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
-// Frame numbers beyond this are no frame numbers (and first_frame + rows stays exact).
-constexpr double kMaxFrameNumber = 1e15;
 
 bool is_space(char c) {
   return c == ' ' || c == '\t' || c == '\v' || c == '\f';
@@ -62,31 +58,18 @@ std::vector<std::string_view> cells(std::string_view line) {
   return split_words(line, is_space);
 }
 
-// A number in full (a leading '+' allowed); nullopt otherwise. Out of double's range reads
-// as an infinity of its sign.
+// word_number, a leading '+' allowed.
 std::optional<double> number(std::string_view cell) {
   if (cell.size() > 1 && cell[0] == '+' && cell[1] != '-' && cell[1] != '+') {
     cell.remove_prefix(1);
   }
-  double v = 0.0;
-  const char* end = cell.data() + cell.size();
-  const auto [p, ec] = std::from_chars(cell.data(), end, v);
-  if (p != end || cell.empty()) {
-    return std::nullopt;
-  }
-  if (ec == std::errc::result_out_of_range) {
-    return cell[0] == '-' ? -INFINITY : INFINITY;
-  }
-  return ec == std::errc() ? std::optional<double>(v) : std::nullopt;
+  return word_number(cell);
 }
 
-// A whole number in [0, kMaxFrameNumber] ("12", also "12.0"); nullopt otherwise.
+// A frame number ("12", also "12.0"; is_frame_number); nullopt otherwise.
 std::optional<double> whole_number(std::string_view cell) {
   const std::optional<double> v = number(cell);
-  if (!v || !(*v >= 0.0 && *v <= kMaxFrameNumber) || std::floor(*v) != *v) {
-    return std::nullopt;
-  }
-  return v;
+  return v && is_frame_number(*v) ? v : std::nullopt;
 }
 
 class Parser {

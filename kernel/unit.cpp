@@ -7,6 +7,8 @@
 #include <string>
 #include <utility>
 
+#include "kernel/ascii.hpp"
+
 namespace stillpoint {
 namespace {
 
@@ -77,29 +79,28 @@ std::optional<Unit> parse_declared_unit(std::string_view name) {
   while (!name.empty() && (name.back() == ' ' || name.back() == '\t')) {
     name.remove_suffix(1);
   }
-  std::string lower(name);
-  for (char& c : lower) {
-    c = c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
-  }
+  const std::string lower = ascii_lower(std::string(name));
   if (const std::optional<Unit> u = parse_unit(lower)) {
     return u;
   }
-  static constexpr std::array<std::pair<std::string_view, Unit>, 5> kWords{{
+  static constexpr std::array<std::pair<std::string_view, Unit>, 9> kWords{{
       {"metre", Unit::m},
+      {"meter", Unit::m},
       {"decimetre", Unit::dm},
+      {"decimeter", Unit::dm},
       {"centimetre", Unit::cm},
+      {"centimeter", Unit::cm},
       {"millimetre", Unit::mm},
+      {"millimeter", Unit::mm},
       {"inch", Unit::in},
   }};
   for (const auto& [word, unit] : kWords) {
-    std::string meter(word);
-    if (meter.size() > 4 && meter.compare(meter.size() - 2, 2, "re") == 0) {
-      meter.replace(meter.size() - 2, 2, "er");
-    }
-    for (const std::string& w : {std::string(word), meter}) {
-      if (lower == w || lower == w + "s" || lower == w + "es") {
-        return unit;
-      }
+    // The word, or its plural ("metres", "inches").
+    const std::string_view plural = unit == Unit::in ? "es" : "s";
+    if (lower.size() >= word.size() && lower.compare(0, word.size(), word) == 0 &&
+        (lower.size() == word.size() ||
+         lower.compare(word.size(), std::string::npos, plural) == 0)) {
+      return unit;
     }
   }
   return std::nullopt;
