@@ -49,8 +49,8 @@ std::vector<std::vector<std::string>> batch_takes(const std::vector<std::string>
       names += (names.empty() ? "" : ", ") + in;
     }
     throw InputError(names, 0,
-                     std::string(inputs.size() == 1 ? "holds" : "hold") + " no " + kTakeFileTypes +
-                         " files, expected at least one take");
+                     std::string(inputs.size() == 1 ? "holds" : "hold") + " no " +
+                         take_file_types() + " files, expected at least one take");
   }
   std::sort(all.begin(), all.end());
   all.erase(std::unique(all.begin(), all.end()), all.end());

@@ -41,8 +41,16 @@ std::string describe_frame_time_range() {
 
 bool is_take_file(const std::string& path) {
   const std::string ext = lower_extension(path);
-  return ext == ".bvh" || ext == ".c3d" || ext == ".fbx" || ext == ".glb" || ext == ".gltf" ||
-         ext == ".trc" || ext == ".amc";
+  return std::find(kTakeExtensions.begin(), kTakeExtensions.end(), ext) != kTakeExtensions.end();
+}
+
+std::string take_file_types() {
+  std::string out;
+  for (std::size_t k = 0; k < kTakeExtensions.size(); ++k) {
+    out += k == 0 ? "" : k + 1 == kTakeExtensions.size() ? " or " : ", ";
+    out += kTakeExtensions[k];
+  }
+  return out;
 }
 
 bool same_frame_rate(double a, double b) {
@@ -92,8 +100,8 @@ std::vector<std::string> take_files(const std::vector<std::string>& inputs) {
     }
     const std::vector<std::string> inside = take_files_in(in, false);
     if (inside.empty()) {
-      throw InputError(
-          in, 0, std::string("is a folder without ") + kTakeFileTypes + " files, expected a take");
+      throw InputError(in, 0,
+                       "is a folder without " + take_file_types() + " files, expected a take");
     }
     paths.insert(paths.end(), inside.begin(), inside.end());
   }
@@ -268,7 +276,7 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
         }
       } else {
         throw InputError(path, 0,
-                         "unsupported file type '" + ext + "', expected " + kTakeFileTypes);
+                         "unsupported file type '" + ext + "', expected " + take_file_types());
       }
     } catch (const InputError&) {
       throw;

@@ -1,8 +1,10 @@
 #pragma once
 // Loading one take from one or several files that share a frame clock.
 
+#include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "kernel/take.hpp"
@@ -28,9 +30,15 @@ struct LoadOptions {
   std::string clip{};
 };
 
-// Whether `path` names a file load_take reads, by its extension (.bvh, .c3d, .trc, .fbx, .glb,
-// .gltf, in any case).
+// The extensions of the files load_take reads, lower case, in the order messages list them.
+inline constexpr std::array<std::string_view, 7> kTakeExtensions = {".bvh", ".c3d", ".trc", ".amc",
+                                                                    ".fbx", ".glb", ".gltf"};
+
+// Whether `path` names a file load_take reads, by its extension (kTakeExtensions, in any case).
 bool is_take_file(const std::string& path);
+
+// The file types stillpoint reads, for messages: ".bvh, .c3d, ... or .gltf".
+std::string take_file_types();
 
 // Whether two frame times (seconds) are one clock: they snap to the same whole rate (files
 // written with different precision: 0.0083333 and 0.008333334 are both 120 fps) or agree to
@@ -45,14 +53,14 @@ bool same_frame_rate(double a, double b);
 constexpr std::size_t kTakeLengthSlackPercent = 1;
 bool same_take_length(std::size_t a, std::size_t b);
 
-// Reads every file (BVH: *.bvh; C3D: *.c3d; TRC: *.trc; glTF: *.glb, *.gltf; FBX: *.fbx) and
-// joins them into one take. Its unit: options.unit when given (for every file); else the first
-// that its C3D, TRC (Units), glTF (metres) and FBX (UnitScaleFactor) files declare, the positions
-// and zones of the files declaring another converted to it, and those of BVH files too when their
-// own skeletons (guess_unit over the BVH files alone) would be over 3 times too large or too small
-// in it (then they are in the unit guess_unit finds; a BVH file with only props is taken to be in
-// the declared unit); else guessed from the skeleton (BVH). Its up axis: the first that a C3D or
-// FBX file declares. Its rate: options.fps when given (Take::file_frame_time keeps the first
+// Reads every file (BVH: *.bvh; C3D: *.c3d; TRC: *.trc; AMC: *.amc; glTF: *.glb, *.gltf; FBX:
+// *.fbx) and joins them into one take. Its unit: options.unit when given (for every file); else the
+// first that its C3D, TRC (Units), glTF (metres) and FBX (UnitScaleFactor) files declare, the
+// positions and zones of the files declaring another converted to it, and those of BVH files too
+// when their own skeletons (guess_unit over the BVH files alone) would be over 3 times too large or
+// too small in it (then they are in the unit guess_unit finds; a BVH file with only props is taken
+// to be in the declared unit); else guessed from the skeleton (BVH). Its up axis: the first that a
+// C3D or FBX file declares. Its rate: options.fps when given (Take::file_frame_time keeps the first
 // file's own); otherwise all files must have the same frame rate (frame times that snap to the same
 // whole rate, or differ by at most a relative 1e-6) and frame counts that are one take's
 // (same_take_length, between the shortest and the longest); otherwise InputError names the file
@@ -67,9 +75,6 @@ bool same_take_length(std::size_t a, std::size_t b);
 // A folder among `paths` stands for the take files directly in it (is_take_file),
 // in sorted order: ManipNet's folder per take holds the mug and the two hands.
 Take load_take(const std::vector<std::string>& paths, const LoadOptions& options = {});
-
-// The file types stillpoint reads, for messages.
-inline constexpr const char* kTakeFileTypes = ".bvh, .c3d, .trc, .amc, .fbx, .glb or .gltf";
 
 // The rate of AMC files, which state none: the CMU database's (LoadOptions::fps gives another).
 inline constexpr double kAmcAssumedFps = 120.0;

@@ -1,10 +1,13 @@
 #include "io/take_loader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <string>
+#include <string_view>
 
 #include <gtest/gtest.h>
 
@@ -462,6 +465,23 @@ TEST(TakeLoader, FrameTimesOutsideTheRangeAreRejected) {
 TEST(TakeLoader, UnsupportedExtension) {
   const TempFile a(small_bvh(), "a.txt");
   EXPECT_THROW(load_take({a.path()}), InputError);
+}
+
+TEST(TakeLoader, TakeFilesAreKnownByTheirExtensionInAnyCase) {
+  for (const std::string_view ext : kTakeExtensions) {
+    std::string upper(ext);
+    for (char& ch : upper) {
+      ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    }
+    EXPECT_TRUE(is_take_file("dir/take" + std::string(ext))) << ext;
+    EXPECT_TRUE(is_take_file("dir/take" + upper)) << upper;
+    EXPECT_NE(take_file_types().find(std::string(ext)), std::string::npos) << ext;
+  }
+  EXPECT_FALSE(is_take_file("take.obj"));
+  EXPECT_FALSE(is_take_file("take.bvh.txt"));
+  EXPECT_FALSE(is_take_file("bvh"));
+  EXPECT_EQ(take_file_types().substr(0, 6), ".bvh, ");
+  EXPECT_EQ(take_file_types().substr(take_file_types().size() - 9), " or .gltf");
 }
 
 }  // namespace
