@@ -28,7 +28,7 @@
 namespace stillpoint {
 std::vector<std::vector<std::string>> batch_takes(const std::vector<std::string>& inputs,
                                                   std::size_t shard, std::size_t shards,
-                                                  bool group_files) {
+                                                  bool group_files, bool rate_given) {
   std::vector<std::string> all;
   for (const std::string& in : inputs) {
     std::error_code ec;
@@ -80,7 +80,7 @@ std::vector<std::vector<std::string>> batch_takes(const std::vector<std::string>
   };
   std::vector<std::vector<std::string>> takes;
   if (group_files) {
-    takes = group_take_files(all);
+    takes = group_take_files(all, rate_given);
   } else {
     for (const std::string& path : all) {
       takes.push_back({path});
@@ -104,7 +104,7 @@ std::vector<std::vector<std::string>> batch_takes(const std::vector<std::string>
 
 int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err, bool progress) {
   const std::vector<std::vector<std::string>> takes =
-      batch_takes(o.inputs, o.shard, o.shards, o.group_files);
+      batch_takes(o.inputs, o.shard, o.shards, o.group_files, o.fps.has_value());
   // Per take, its lines: one, or with every_clip one per clip read.
   struct Result {
     std::string line;

@@ -35,10 +35,10 @@ struct BatchOptions {
 // without `group_files`), in a fixed order (sorted paths), then those of shard k of n: the
 // i-th take belongs to shard i mod n. ASF skeletons given with AMC motions are no takes: an
 // AMC take holds the ASF given from its folder, or the only one given. Throws InputError for
-// a missing input.
+// a missing input. `rate_given`: --fps times every file, so grouping compares no rates.
 std::vector<std::vector<std::string>> batch_takes(const std::vector<std::string>& inputs,
                                                   std::size_t shard, std::size_t shards,
-                                                  bool group_files = true);
+                                                  bool group_files = true, bool rate_given = false);
 
 // Runs every take, writes one line per take in take order (the detect JSON, or
 // {"file": ..., "error": ...}, with "files" for a take of several, and "clip" for a clip

@@ -37,7 +37,9 @@ struct BvhFile {
   std::vector<BvhJoint> joints;   // depth-first, in file order; every ROOT starts a tree
   std::size_t channel_count = 0;  // values per frame
   std::size_t frames = 0;
-  double frame_time = 0.0;  // seconds, > 0
+  // Seconds, from kMinFrameTime to kMaxFrameTime; with the rate given to the reader, any
+  // number that is not negative (0 included), as written.
+  double frame_time = 0.0;
   // frames x channel_count, row-major; rotations in degrees. Filled in parallel slices.
   std::vector<double, UninitializedAllocator<double>> values;
 
@@ -55,15 +57,17 @@ constexpr std::size_t kBvhMaxDepth = 256;
 // CRs), tabs, keywords and channel names in any case, several ROOTs, End Sites, position
 // channels on any joint and any rotation order. Large motion data is read on up to
 // `threads` threads (0: one per CPU); the result and the errors do not depend on it.
-BvhFile parse_bvh(std::string_view text, const std::string& path, std::size_t threads = 0);
+// `rate_given`: the caller times the frames (--fps), so the Frame Time need not be a rate.
+BvhFile parse_bvh(std::string_view text, const std::string& path, std::size_t threads = 0,
+                  bool rate_given = false);
 
 // Reads and parses a BVH file. Throws InputError when it cannot be read or is malformed.
-BvhFile read_bvh(const std::string& path, std::size_t threads = 0);
+BvhFile read_bvh(const std::string& path, std::size_t threads = 0, bool rate_given = false);
 
 // The hierarchy, frame count and frame time of a BVH file, without its motion data (values
 // empty; reads the first 64 KiB, or the whole file when its header is longer). Throws
 // InputError as read_bvh does for a malformed header; defects of the motion data are not
 // seen.
-BvhFile read_bvh_header(const std::string& path);
+BvhFile read_bvh_header(const std::string& path, bool rate_given = false);
 
 }  // namespace stillpoint

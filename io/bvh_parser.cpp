@@ -33,8 +33,12 @@ bool is_blank(char c) {
 
 class Parser {
  public:
-  Parser(std::string_view text, const std::string& path, std::size_t threads)
-      : p_(text.data()), end_(text.data() + text.size()), path_(path), threads_(threads) {}
+  Parser(std::string_view text, const std::string& path, std::size_t threads, bool rate_given)
+      : p_(text.data()),
+        end_(text.data() + text.size()),
+        path_(path),
+        threads_(threads),
+        rate_given_(rate_given) {}
 
   // The whole file, or with values = false its hierarchy and motion header only.
   BvhFile parse(bool values = true) {
@@ -364,10 +368,12 @@ class Parser {
     const std::size_t time_line = tok_line_;
     const double t = tok.size() > 5 ? to_double(tok.substr(5), time_line, "a frame time in seconds")
                                     : number("a frame time in seconds");
-    if (!(t >= kMinFrameTime && t <= kMaxFrameTime)) {
+    // With the rate given, the file's is only reported: 0 (exporters' "unknown") or any other
+    // number that is not negative.
+    if (!(t >= kMinFrameTime && t <= kMaxFrameTime) && !(rate_given_ && t >= 0.0)) {
       std::ostringstream range;
       range << "expected a frame time from " << kMinFrameTime << " to " << kMaxFrameTime
-            << " seconds, found " << t;
+            << " seconds, found " << t << (t == 0.0 ? " (--fps gives the rate)" : "");
       fail(time_line, range.str());
     }
     file.frame_time = t;
@@ -600,6 +606,7 @@ class Parser {
   const char* end_;
   const std::string& path_;
   std::size_t threads_;
+  bool rate_given_;
   std::size_t line_ = 1;
   std::size_t tok_line_ = 1;
   std::size_t frames_line_ = 0;
@@ -618,16 +625,17 @@ std::string_view with_lf_line_ends(std::string_view text, std::string& storage) 
 
 }  // namespace
 
-BvhFile parse_bvh(std::string_view text, const std::string& path, std::size_t threads) {
+BvhFile parse_bvh(std::string_view text, const std::string& path, std::size_t threads,
+                  bool rate_given) {
   std::string storage;
-  return Parser(with_lf_line_ends(text, storage), path, threads).parse();
+  return Parser(with_lf_line_ends(text, storage), path, threads, rate_given).parse();
 }
 
-BvhFile read_bvh(const std::string& path, std::size_t threads) {
-  return parse_bvh(file_bytes(path, "a BVH file"), path, threads);
+BvhFile read_bvh(const std::string& path, std::size_t threads, bool rate_given) {
+  return parse_bvh(file_bytes(path, "a BVH file"), path, threads, rate_given);
 }
 
-BvhFile read_bvh_header(const std::string& path) {
+BvhFile read_bvh_header(const std::string& path, bool rate_given) {
   // The shared takes' hierarchies are 0.2 to 35 KB (100 joints); a batch reads every file's
   // header.
   constexpr std::size_t kPrefix = std::size_t{64} << 10;
@@ -644,7 +652,7 @@ BvhFile read_bvh_header(const std::string& path) {
     }
   }
   std::string storage;
-  return Parser(with_lf_line_ends(text, storage), path, 1).parse(false);
+  return Parser(with_lf_line_ends(text, storage), path, 1, rate_given).parse(false);
 }
 
 }  // namespace stillpoint

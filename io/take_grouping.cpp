@@ -23,7 +23,7 @@ struct FileHeader {
   std::string stem;
 };
 
-FileHeader header_of(const std::string& path) {
+FileHeader header_of(const std::string& path, bool rate_given) {
   FileHeader h;
   const std::filesystem::path p(path);
   h.folder = p.parent_path().lexically_normal().string();
@@ -32,7 +32,7 @@ FileHeader header_of(const std::string& path) {
     return h;
   }
   try {
-    const BvhFile bvh = read_bvh_header(path);
+    const BvhFile bvh = read_bvh_header(path, rate_given);
     // Joints per ROOT: a ROOT starts a tree and the joints are depth-first.
     std::size_t largest = 0, current = 0;
     for (const BvhJoint& j : bvh.joints) {
@@ -65,10 +65,12 @@ std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i) {
 
 }  // namespace
 
-std::vector<std::vector<std::string>> group_take_files(const std::vector<std::string>& paths) {
+std::vector<std::vector<std::string>> group_take_files(const std::vector<std::string>& paths,
+                                                       bool rate_given) {
   // Read side by side: a batch over thousands of files reads all their headers first.
   std::vector<FileHeader> headers(paths.size());
-  parallel_for(paths.size(), 0, [&](std::size_t i) { headers[i] = header_of(paths[i]); });
+  parallel_for(paths.size(), 0,
+               [&](std::size_t i) { headers[i] = header_of(paths[i], rate_given); });
   std::vector<std::size_t> parent(paths.size());
   std::iota(parent.begin(), parent.end(), std::size_t{0});
   for (std::size_t i = 0; i < paths.size(); ++i) {
@@ -81,7 +83,7 @@ std::vector<std::vector<std::string>> group_take_files(const std::vector<std::st
     for (std::size_t k = 0; k < paths.size(); ++k) {
       const FileHeader& h = headers[k];
       if (!h.bvh || h.prop || h.folder != prop.folder || !same_take_length(h.frames, prop.frames) ||
-          !same_frame_rate(h.frame_time, prop.frame_time)) {
+          (!rate_given && !same_frame_rate(h.frame_time, prop.frame_time))) {
         continue;
       }
       const std::size_t shared = common_prefix(h.stem, prop.stem);

@@ -17,7 +17,9 @@ namespace stillpoint {
 // "mug1_leftHand.bvh" and "mug1_rightHand.bvh", not with "mug2_leftHand.bvh" of the same
 // length; in a folder per take ("mug1.bvh", "leftHand.bvh") with all of them. Props joined to the
 // same files are one take. Every other file is a take of its own, as are files whose header cannot
-// be read (loading them reports why).
-std::vector<std::vector<std::string>> group_take_files(const std::vector<std::string>& paths);
+// be read (loading them reports why). With `rate_given` (--fps times every file), frame rates
+// are not compared.
+std::vector<std::vector<std::string>> group_take_files(const std::vector<std::string>& paths,
+                                                       bool rate_given = false);
 
 }  // namespace stillpoint

@@ -173,7 +173,7 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
     // exception on input they let through) is still this file's error, one line naming it.
     try {
       if (ext == ".bvh") {
-        const BvhFile bvh = read_bvh(path, options.threads);
+        const BvhFile bvh = read_bvh(path, options.threads, options.fps.has_value());
         bvh_files.push_back(f);
         frames = bvh.frames;
         frame_time = bvh.frame_time;

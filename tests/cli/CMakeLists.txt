@@ -80,7 +80,9 @@ cli_test(nan_value 1 ARGS info @INPUT@ INPUT "${header}Frames: 1\nFrame Time: 0.
 cli_test(far_position 1 ARGS detect @INPUT@ INPUT "${header}Frames: 2\nFrame Time: 0.01\n1 2 3\n1 1e308 3\n"
          ERR "input.bvh:11: expected a position of magnitude at most 1e12 .file units. for channel 2 of 3, found '1e308'")
 cli_test(zero_frame_time 1 ARGS info @INPUT@ INPUT "${header}Frames: 1\nFrame Time: 0\n1 2 3\n"
-         ERR "input.bvh:9: expected a frame time from 1e-06 to 3600 seconds, found 0")
+         ERR "input.bvh:9: expected a frame time from 1e-06 to 3600 seconds, found 0 \\(--fps gives the rate\\)")
+cli_test(zero_frame_time_fps 0 ARGS info --fps 50 @INPUT@ INPUT "${header}Frames: 1\nFrame Time: 0\n1 2 3\n"
+         OUT "fps:      50 \\(frame time 0.02 s; rate given, the files say 0 s per frame\\)\n")
 cli_test(huge_frames 1 ARGS info @INPUT@
          INPUT "${header}Frames: 1099511627776\nFrame Time: 0.01\n1 2 3\n1 2 3\n1 2 3\n1 2 3\n1 2 3\n1 2 3\n1 2 3\n1 2 3\n1 2 3\n1 2 3\n"
          ERR "input.bvh:19: truncated: 'Frames: 1099511627776' .line 8. but the data ends after 10 frames")

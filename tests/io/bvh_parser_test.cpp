@@ -198,7 +198,20 @@ TEST(BvhParser, CoordinatesBeyondTheLimit) {
 
 TEST(BvhParser, FrameCountAndFrameTime) {
   const std::string range = "expected a frame time from 1e-06 to 3600 seconds, found ";
-  expect_error(replace(small_bvh(), "Frame Time: 0.0333333", "Frame Time: 0"), 18, range + "0");
+  expect_error(replace(small_bvh(), "Frame Time: 0.0333333", "Frame Time: 0"), 18,
+               range + "0 (--fps gives the rate)");
+  // With the rate given, the file's is only reported: 0 or any other number not negative.
+  EXPECT_EQ(
+      parse_bvh(replace(small_bvh(), "Frame Time: 0.0333333", "Frame Time: 0"), "zero.bvh", 1, true)
+          .frame_time,
+      0.0);
+  EXPECT_EQ(parse_bvh(replace(small_bvh(), "Frame Time: 0.0333333", "Frame Time: 1e300"),
+                      "slow.bvh", 1, true)
+                .frame_time,
+            1e300);
+  EXPECT_THROW(parse_bvh(replace(small_bvh(), "Frame Time: 0.0333333", "Frame Time: -0.01"),
+                         "negative.bvh", 1, true),
+               InputError);
   expect_error(replace(small_bvh(), "Frame Time: 0.0333333", "Frame Time: -0.01"), 18,
                range + "-0.01");
   // A million frames per second at most (a finer frame time would make frame counts of

@@ -67,6 +67,18 @@ TEST_F(TakeGrouping, NamesDecideBetweenTakesOfOneLength) {
   EXPECT_EQ(groups[1], (std::vector<std::string>{l2, o2, r2}));
 }
 
+TEST_F(TakeGrouping, AGivenRateGroupsFilesWhateverTheirOwnRates) {
+  // A converter that wrote another frame time for the prop than for the hands (or none, 0):
+  // with --fps timing every file, they are one take all the same.
+  const std::string left = add("cup/leftHand.bvh", chain_bvh("WRIST", 6, 40, 1.0 / 120.0));
+  const std::string cup = add("cup/cup.bvh", chain_bvh("cup", 1, 40, 1.0 / 60.0));
+  const std::string right = add("cup/rightHand.bvh", chain_bvh("WRIST", 6, 40, 0.0));
+  EXPECT_EQ(group_take_files({left, cup, right}).size(), 3u);
+  const auto groups = group_take_files({left, cup, right}, true);
+  ASSERT_EQ(groups.size(), 1u);
+  EXPECT_EQ(groups[0], (std::vector<std::string>{left, cup, right}));
+}
+
 TEST_F(TakeGrouping, PropsOfOneBodyAreOneTake) {
   const std::string ball = add("scene_ball.bvh", chain_bvh("ball", 1, 40));
   const std::string body = add("scene_body.bvh", chain_bvh("Hips", 8, 40));

@@ -380,6 +380,14 @@ TEST(TakeLoader, AGivenRateTimesEveryFileAnew) {
   EXPECT_EQ(take.objects.size(), 4u);
   EXPECT_FALSE(load_take({a.path()}, {Unit::cm}).file_frame_time);
   EXPECT_THROW(load_take({a.path(), b.path()}, {Unit::cm}), InputError);
+  // A Frame Time of 0 (an exporter's "unknown") is a rate only the caller can give.
+  std::string unknown = small_bvh();
+  unknown.replace(unknown.find("0.0333333"), 9, "0");
+  const TempFile c(unknown, "c.bvh");
+  EXPECT_THROW(load_take({c.path()}, {Unit::cm}), InputError);
+  const Take timed = load_take({c.path()}, options);
+  EXPECT_EQ(timed.fps, 24.0);
+  EXPECT_EQ(timed.file_frame_time, 0.0);
 }
 
 TEST(TakeLoader, FilesAFewFramesApartAreCutToTheirCommonFrames) {
