@@ -3,7 +3,8 @@
 //
 // The input's first byte picks the file type (modulo 4: 0 .bvh, 1 .c3d, 2 .trc, 3 an ASF
 // skeleton and an AMC motion, the rest split at its first NUL byte; glTF and FBX are read by
-// Assimp in a helper process and are not fuzzed here), the rest is the file. The
+// Assimp in a helper process and are not fuzzed here), and its next bit whether `info` gives
+// the rate (`--fps 50`, under which a file's own rate need not be one), the rest is the file. The
 // contract checked, beyond the sanitizers' (no crash, no undefined behaviour, no leak): the exit
 // code is 0 or 1, and on 1 the diagnostic is one line naming the file, from the readers' own checks
 // (not an exception they let escape). libFuzzer's -timeout and -rss_limit_mb catch hangs and giant
@@ -59,7 +60,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     paths.push_back(
         stillpoint::fuzz::write_file(stillpoint::fuzz::temp_file(kTypes[data[0] % 4]), bytes, n));
   }
-  run_command(paths, {"info", "--threads", "1"});
+  if ((data[0] / 4) % 2 == 1) {
+    run_command(paths, {"info", "--threads", "1", "--fps", "50"});
+  } else {
+    run_command(paths, {"info", "--threads", "1"});
+  }
   run_command(paths, {"detect", "--threads", "1"});
   run_command(paths, {"detect", "--threads", "2", "--format", "json", "--references", "all"});
   for (const std::string& p : paths) {
