@@ -233,7 +233,7 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
       } else if (ext == ".c3d" || ext == ".trc") {
         // A TRC file reads into a C3D file's form: markers, rate, unit, first frame.
         const bool trc = ext == ".trc";
-        C3dFile c3d = trc ? read_trc(path) : read_c3d(path);
+        C3dFile c3d = trc ? read_trc(path, options.fps.has_value()) : read_c3d(path);
         const char* unit_field = trc ? "the TRC header's Units" : "POINT:UNITS";
         const std::optional<Unit> unit =
             options.unit ? options.unit : parse_declared_unit(c3d.units);
@@ -246,7 +246,7 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
           declare(f, *unit, trc ? "Units of the TRC file" : "POINT:UNITS of the C3D file");
         }
         frames = c3d.frames;
-        frame_time = 1.0 / c3d.rate;
+        frame_time = c3d.rate > 0.0 ? 1.0 / c3d.rate : 0.0;  // 0: a TRC rate given as unknown
         per_file.push_back(c3d_objects(c3d, f, metres_per_unit(*unit)));
         if (per_file.back().empty()) {
           throw InputError(path, 0,

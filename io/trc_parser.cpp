@@ -74,7 +74,8 @@ std::optional<double> whole_number(std::string_view cell) {
 
 class Parser {
  public:
-  Parser(std::string_view text, const std::string& path) : lines_(text), text_(text), path_(path) {}
+  Parser(std::string_view text, const std::string& path, bool rate_given)
+      : lines_(text), text_(text), path_(path), rate_given_(rate_given) {}
 
   C3dFile parse() {
     C3dFile out;
@@ -127,9 +128,11 @@ class Parser {
     const std::string_view rate_key = value("DataRate") ? "DataRate" : "CameraRate";
     const std::string_view rate = required(rate_key);
     const std::optional<double> r = number(rate);
-    if (!r || !(*r > 0.0) || !std::isfinite(*r)) {
+    // With the rate given, the file's is only reported: 0 (unknown) is read too.
+    if (!r || !(*r > 0.0 || (rate_given_ && *r == 0.0)) || !std::isfinite(*r)) {
       fail(3, std::string(rate_key) + " is " + quote_bytes(rate) +
-                  ", expected a positive number of frames per second");
+                  ", expected a positive number of frames per second" +
+                  (r && *r == 0.0 ? " (--fps gives the rate)" : ""));
     }
     out.rate = *r;
     const auto count = [&](std::string_view key, const char* what) {
@@ -248,20 +251,21 @@ class Parser {
   const std::string& path_;
   std::size_t frames_ = 0;
   std::size_t markers_ = 0;
+  bool rate_given_;
 };
 
 }  // namespace
 
-C3dFile parse_trc(std::string_view text, const std::string& path) {
+C3dFile parse_trc(std::string_view text, const std::string& path, bool rate_given) {
   // A UTF-8 byte order mark, as Windows tools write one, is no part of the first line.
   if (text.substr(0, 3) == "\xEF\xBB\xBF") {
     text.remove_prefix(3);
   }
-  return Parser(text, path).parse();
+  return Parser(text, path, rate_given).parse();
 }
 
-C3dFile read_trc(const std::string& path) {
-  return parse_trc(file_bytes(path, "a TRC file"), path);
+C3dFile read_trc(const std::string& path, bool rate_given) {
+  return parse_trc(file_bytes(path, "a TRC file"), path, rate_given);
 }
 
 }  // namespace stillpoint

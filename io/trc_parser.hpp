@@ -26,7 +26,8 @@ namespace stillpoint {
 // is used in error messages only. The result has:
 // - labels: the marker names of the fourth line, trimmed, in order; a marker the line does
 //   not name (NumMarkers counts more) is "marker<N>", 1-based;
-// - rate: DataRate (CameraRate when DataRate is absent), frames per second;
+// - rate: DataRate (CameraRate when DataRate is absent), frames per second; with
+//   `rate_given` (the caller times the frames, --fps), also 0, as written;
 // - units: Units as written; first_frame: the first row's Frame#; frames: NumFrames;
 // - positions: NaN where a marker is not seen (its cells empty, NaN, or beyond
 //   kMaxCoordinate, or missing from a short row); up: zero (a TRC file does not say).
@@ -34,9 +35,9 @@ namespace stillpoint {
 // header value, a name line with more names than NumMarkers, a row with more coordinates than
 // NumMarkers' or a cell that is no number, frame numbers that do not follow one another, or
 // a row count other than NumFrames. Never allocates more than the text's size can hold.
-C3dFile parse_trc(std::string_view text, const std::string& path);
+C3dFile parse_trc(std::string_view text, const std::string& path, bool rate_given = false);
 
 // Reads and parses a TRC file. Throws InputError when it cannot be read or is malformed.
-C3dFile read_trc(const std::string& path);
+C3dFile read_trc(const std::string& path, bool rate_given = false);
 
 }  // namespace stillpoint

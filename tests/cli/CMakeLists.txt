@@ -147,6 +147,11 @@ cli_test(info_trc 0 ARGS info @INPUT@ NAME take.trc INPUT "${trc_head}7\t0\t1\t2
          OUT "frames:   2 \\(the file numbers them from 7\\)\nfps:      100 [^\n]*\n[^\n]*\nunit:     mm [^\n]*Units of the TRC file[^\n]*\nobjects:  1\n  LHEE\n")
 cli_test(bad_trc 1 ARGS detect @INPUT@ NAME take.trc INPUT "${trc_head}7\t0\t1\t2\t3\n8\t0.01\t1\tz\t3\n"
          ERR "^stillpoint: error: [^\n]*take.trc:8: LHEE's Y is 'z', expected a number, or an empty cell or NaN for a marker not seen\n?$")
+string(REPLACE "100\t2\t1\tmm" "0\t2\t1\tmm" trc_zero_head "${trc_head}")
+cli_test(trc_zero_rate 1 ARGS info @INPUT@ NAME take.trc INPUT "${trc_zero_head}7\t0\t1\t2\t3\n8\t0.01\t1\t2\t3\n"
+         ERR "take.trc:3: DataRate is '0', expected a positive number of frames per second \\(--fps gives the rate\\)")
+cli_test(trc_zero_rate_fps 0 ARGS info --fps 100 @INPUT@ NAME take.trc INPUT "${trc_zero_head}7\t0\t1\t2\t3\n8\t0.01\t1\t2\t3\n"
+         OUT "fps:      100 \\(frame time 0.01 s; rate given, the files say 0 s per frame\\)\n")
 # An AMC motion finds the ASF skeleton of its folder; the report names it and says the rate
 # is assumed. An ASF alone, or an AMC whose skeleton lacks a bone it names, is one line, exit 1.
 set(acclaim ${PROJECT_SOURCE_DIR}/tests/data/acclaim)

@@ -146,6 +146,8 @@ TEST(TrcParser, MalformedFilesNameTheLineAndWhatWasExpected) {
       {head + "100\t2\t2\n" + names + rows, 3, "has no Units value"},
       {head + "-5\t2\t2\tmm\n" + names + rows, 3,
        "DataRate is '-5', expected a positive number of frames per second"},
+      {head + "0\t2\t2\tmm\n" + names + rows, 3,
+       "DataRate is '0', expected a positive number of frames per second (--fps gives the rate)"},
       {head + "100\t0\t2\tmm\n" + names + rows, 3, "NumFrames is '0', expected a whole number"},
       {head + "100\t2\t2.5\tmm\n" + names + rows, 3, "NumMarkers is '2.5', expected a whole"},
       {head + "100\t2000000000\t2000000\tmm\n" + names + rows, 3,
@@ -176,6 +178,9 @@ TEST(TrcParser, MalformedFilesNameTheLineAndWhatWasExpected) {
       EXPECT_NE(e.message().find(c.says), std::string::npos) << e.message();
     }
   }
+  // With the rate given (--fps), a DataRate of 0 (unknown) is read as written; -5 is not.
+  EXPECT_EQ(parse_trc(head + "0\t2\t2\tmm\n" + names + rows, "zero.trc", true).rate, 0.0);
+  EXPECT_THROW(parse_trc(head + "-5\t2\t2\tmm\n" + names + rows, "negative.trc", true), InputError);
 }
 
 }  // namespace
