@@ -12,6 +12,7 @@
 #include "io/coordinate_limit.hpp"
 #include "io/file_bytes.hpp"
 #include "io/input_error.hpp"
+#include "kernel/ascii.hpp"
 
 namespace stillpoint {
 namespace {
@@ -276,16 +277,8 @@ class Reader {
     return std::string(b_.substr(p->data, p->bytes));
   }
 
-  static std::string trimmed(std::string s) {
-    const auto blank = [](char c) { return c == ' ' || c == '\0' || c == '\t'; };
-    while (!s.empty() && blank(s.back())) {
-      s.pop_back();
-    }
-    std::size_t k = 0;
-    while (k < s.size() && blank(s[k])) {
-      ++k;
-    }
-    return s.substr(k);
+  static std::string trimmed(std::string_view s) {
+    return std::string(trim_blank(s, [](char c) { return c == ' ' || c == '\0' || c == '\t'; }));
   }
 
   // A character array of strings: dims[0] characters each, dims[1] of them (fewer when a
@@ -301,7 +294,7 @@ class Reader {
     const std::size_t count =
         std::min(p->dims.size() > 1 ? p->dims[1] : std::size_t{1}, p->bytes / width);
     for (std::size_t k = 0; k < count; ++k) {
-      out.push_back(trimmed(std::string(b_.substr(p->data + k * width, width))));
+      out.push_back(trimmed(b_.substr(p->data + k * width, width)));
     }
     return out;
   }

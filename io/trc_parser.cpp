@@ -23,13 +23,7 @@ bool is_space(char c) {
 }
 
 std::string_view trim(std::string_view s) {
-  while (!s.empty() && is_space(s.front())) {
-    s.remove_prefix(1);
-  }
-  while (!s.empty() && is_space(s.back())) {
-    s.remove_suffix(1);
-  }
-  return s;
+  return trim_blank(s, is_space);
 }
 
 bool starts_with_ci(std::string_view s, std::string_view prefix) {

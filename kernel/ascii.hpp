@@ -33,6 +33,18 @@ inline bool ascii_iequals(std::string_view a, std::string_view b) {
   return true;
 }
 
+// `s` without the characters at either end for which blank(c) holds.
+template <class Blank>
+std::string_view trim_blank(std::string_view s, const Blank& blank) {
+  while (!s.empty() && blank(s.front())) {
+    s.remove_prefix(1);
+  }
+  while (!s.empty() && blank(s.back())) {
+    s.remove_suffix(1);
+  }
+  return s;
+}
+
 // `s` with its control characters (below 0x20, and DEL) as '?', so that a name read from a
 // file stays on one line of a report; other bytes (UTF-8) are kept.
 inline std::string replace_control_characters(std::string s) {

@@ -73,12 +73,7 @@ std::optional<Unit> parse_unit(std::string_view name) {
 }
 
 std::optional<Unit> parse_declared_unit(std::string_view name) {
-  while (!name.empty() && (name.front() == ' ' || name.front() == '\t')) {
-    name.remove_prefix(1);
-  }
-  while (!name.empty() && (name.back() == ' ' || name.back() == '\t')) {
-    name.remove_suffix(1);
-  }
+  name = trim_blank(name, [](char c) { return c == ' ' || c == '\t'; });
   const std::string lower = ascii_lower(std::string(name));
   if (const std::optional<Unit> u = parse_unit(lower)) {
     return u;

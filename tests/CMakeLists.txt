@@ -5,6 +5,7 @@ set(STILLPOINT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
 
 add_executable(stillpoint_tests
   kernel/unit_test.cpp
+  kernel/ascii_test.cpp
   kernel/take_test.cpp
   kernel/unit_guess_test.cpp
   kernel/screw_test.cpp
