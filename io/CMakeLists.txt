@@ -21,6 +21,7 @@ add_library(stillpoint_io STATIC
   html_report_writer.cpp
   report_summary.cpp
   take_grouping.cpp
+  take_json.cpp
   take_loader.cpp
   take_summary_writer.cpp
 )

@@ -14,6 +14,7 @@
 #include "io/json_text.hpp"
 #include "io/labelled_event_match.hpp"
 #include "io/report_summary.hpp"
+#include "io/take_json.hpp"
 #include "io/text_format.hpp"
 
 namespace stillpoint {
@@ -60,24 +61,8 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
   Json j;
   j["schema"] = "stillpoint/1";
   Json t;
-  t["files"] = take.files;
-  if (!take.skeleton_files.empty()) {
-    t["skeleton_files"] = take.skeleton_files;  // ASF files of AMC takes
-  }
-  t["frames"] = take.frames;
-  if (take.files_cut()) {
-    t["file_frames"] = take.file_frames;  // files cut to the take's common first frames
-  }
-  t["file_first_frame"] = take.file_first_frame;
-  t["fps"] = take.fps;
-  t["frame_time"] = take.frame_time;
-  if (take.file_frame_time) {
-    t["file_frame_time"] = *take.file_frame_time;  // the rate was given
-  }
-  t["unit"] = std::string(unit_name(take.unit));
-  t["metres_per_unit"] = take.metres_per_unit;
-  t["unit_guessed"] = take.unit_guessed;
-  t["unit_reason"] = take.unit_reason;
+  put_take_frames(t, take);
+  put_take_unit(t, take);
   if (!take.clip.empty()) {
     t["clip"] = take.clip;  // as asked for, so that the take can be read again
   }

@@ -11,6 +11,7 @@
 #include "io/file_cut_note.hpp"
 #include "io/frame_rate_note.hpp"
 #include "io/json_text.hpp"
+#include "io/take_json.hpp"
 #include "kernel/ascii.hpp"
 
 namespace stillpoint {
@@ -101,25 +102,9 @@ void write_take_summary_text(std::ostream& out, const Take& take) {
 
 void write_take_summary_json(std::ostream& out, const Take& take) {
   nlohmann::ordered_json j;
-  j["files"] = take.files;
-  if (!take.skeleton_files.empty()) {
-    j["skeleton_files"] = take.skeleton_files;  // ASF files of AMC takes
-  }
-  j["frames"] = take.frames;
-  if (take.files_cut()) {
-    j["file_frames"] = take.file_frames;
-  }
-  j["file_first_frame"] = take.file_first_frame;
-  j["fps"] = take.fps;
-  j["frame_time"] = take.frame_time;
-  if (take.file_frame_time) {
-    j["file_frame_time"] = *take.file_frame_time;  // the rate was given
-  }
+  put_take_frames(j, take);
   j["duration"] = take.duration();
-  j["unit"] = std::string(unit_name(take.unit));
-  j["metres_per_unit"] = take.metres_per_unit;
-  j["unit_guessed"] = take.unit_guessed;
-  j["unit_reason"] = take.unit_reason;
+  put_take_unit(j, take);
   nlohmann::ordered_json objects = nlohmann::ordered_json::array();
   for (const Object& o : take.objects) {
     nlohmann::ordered_json e;

@@ -38,6 +38,7 @@ add_executable(stillpoint_tests
   io/bvh_kinematics_test.cpp
   io/take_grouping_test.cpp
   io/take_loader_test.cpp
+  io/take_json_test.cpp
   io/decimal_test.cpp
   io/gltf_reader_test.cpp
   io/gltf_stream_test.cpp
