@@ -50,6 +50,12 @@ std::optional<double> finite_number(std::string_view w) {
   return v && std::isfinite(*v) ? v : std::nullopt;
 }
 
+// A value a skeleton or a motion may hold: a finite number within kMaxCoordinate.
+std::optional<double> bounded_number(std::string_view w) {
+  const std::optional<double> v = finite_number(w);
+  return v && std::abs(*v) <= kMaxCoordinate ? v : std::nullopt;
+}
+
 // "XYZ", "zyx"...: the axes in order; nullopt unless a permutation of X, Y and Z.
 std::optional<std::array<int, 3>> axis_order(std::string_view w) {
   if (w.size() != 3) {
@@ -132,8 +138,8 @@ class AsfParser {
   bool next_words(std::vector<std::string_view>& w) { return stillpoint::next_words(lines_, w); }
 
   double number(std::string_view w, const char* what) const {
-    const std::optional<double> v = finite_number(w);
-    if (!v || std::abs(*v) > kMaxCoordinate) {
+    const std::optional<double> v = bounded_number(w);
+    if (!v) {
       fail(std::string(what) + " is " + quote_bytes(w) + ", expected a finite number within " +
            kMaxCoordinateText);
     }
@@ -148,10 +154,10 @@ class AsfParser {
     return {number(w[from], what), number(w[from + 1], what), number(w[from + 2], what)};
   }
 
-  double angle(std::string_view w, const char* what) const {
-    const double v = number(w, what);
-    return out_.degrees ? v : v * kRadiansToDegrees;
-  }
+  double angle(std::string_view w, const char* what) const { return degrees(number(w, what)); }
+
+  // An angle in the skeleton's unit (:units angle), in degrees.
+  double degrees(double v) const { return out_.degrees ? v : v * kRadiansToDegrees; }
 
   void read_unit(const std::vector<std::string_view>& w) {
     if (w.size() < 2) {
@@ -195,8 +201,7 @@ class AsfParser {
     } else if (ascii_iequals(w[0], "orientation")) {
       const Eigen::Vector3d v = vector(w, 1, "orientation");
       for (int k = 0; k < 3; ++k) {
-        out_.root_orientation[static_cast<std::size_t>(k)] =
-            out_.degrees ? v[k] : v[k] * kRadiansToDegrees;
+        out_.root_orientation[static_cast<std::size_t>(k)] = degrees(v[k]);
       }
     }
   }
@@ -360,7 +365,6 @@ AmcMotion parse_amc(std::string_view text, const std::string& path, const AsfSke
     std::size_t offset = 0;
     std::size_t count = 0;
     std::size_t index = 0;  // among the slots
-    bool translation_allowed = false;
   };
   std::map<std::string, Slot> slots;
   std::vector<std::string> slot_names;
@@ -452,8 +456,8 @@ AmcMotion parse_amc(std::string_view text, const std::string& path, const AsfSke
     double* dst = out.values.data() + (out.frames - 1) * out.values_per_frame + s.offset;
     const std::vector<AcclaimDof>& dofs = *slot_dofs[s.index];
     for (std::size_t k = 0; k < s.count; ++k) {
-      const std::optional<double> v = finite_number(w[k + 1]);
-      if (!v || std::abs(*v) > kMaxCoordinate) {
+      const std::optional<double> v = bounded_number(w[k + 1]);
+      if (!v) {
         throw InputError(path, lines.number(),
                          "'" + it->first + "' value " + quote_bytes(w[k + 1]) +
                              ", expected a finite number within " + kMaxCoordinateText);

@@ -162,6 +162,17 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
       declared = DeclaredUnit{unit, std::move(reason)};
     }
   };
+  // A unit that `file` declares as metres per unit (glTF metres, an ASF's :units length).
+  const auto declare_metres = [&](std::size_t f, const std::string& file, double metres,
+                                  std::string reason) {
+    const std::optional<Unit> unit = unit_of_metres(metres);
+    if (!unit) {
+      throw InputError(file, 0,
+                       "its unit (" + reason + ") is none of " + unit_choices() +
+                           ", expected one of them (or give --unit)");
+    }
+    declare(f, *unit, std::move(reason));
+  };
   std::size_t longest = 0;  // the longest file's frames; take.frames is the shortest's
   for (std::size_t f = 0; f < paths.size(); ++f) {
     const std::string& path = paths[f];
@@ -185,13 +196,7 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
         frame_time = gltf.frame_time;
         per_file.push_back(std::move(gltf.objects));
         if (!options.unit) {
-          const std::optional<Unit> unit = unit_of_metres(gltf.metres_per_unit);
-          if (!unit) {
-            throw InputError(path, 0,
-                             "its unit (" + gltf.unit_reason + ") is none of " + unit_choices() +
-                                 ", expected one of them (or give --unit)");
-          }
-          declare(f, *unit, gltf.unit_reason);
+          declare_metres(f, path, gltf.metres_per_unit, gltf.unit_reason);
         }
         if (take.up.isZero()) {
           take.up = gltf.up;
@@ -216,16 +221,10 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
         rate_stated = false;
         per_file.push_back(acclaim_objects(asf_skeleton, motion, f));
         if (!options.unit) {
-          const std::optional<Unit> unit = unit_of_metres(0.0254 / asf_skeleton.length_unit);
           std::ostringstream reason;
           reason << "ASF :units length " << asf_skeleton.length_unit << ", 1/"
                  << asf_skeleton.length_unit << " inch";
-          if (!unit) {
-            throw InputError(*asf, 0,
-                             "its unit (" + reason.str() + ") is none of " + unit_choices() +
-                                 ", expected one of them (or give --unit)");
-          }
-          declare(f, *unit, reason.str());
+          declare_metres(f, *asf, 0.0254 / asf_skeleton.length_unit, reason.str());
         }
         if (f == 0) {
           take.file_first_frame = motion.first_frame;
