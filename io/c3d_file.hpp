@@ -32,7 +32,7 @@ struct C3dFile {
   std::vector<std::string> derived;
   std::size_t first_frame = 1;  // the file's number of its first frame
   std::size_t frames = 0;
-  double rate = 0.0;  // frames per second, > 0
+  double rate = 0.0;  // frames per second, > 0; 0 only when read with the rate given
   std::string units;  // POINT:UNITS as written, trimmed ("mm" when absent)
   // The world's up axis, from POINT:Y_SCREEN (the axis displayed upwards: "+Z" is 0 0 1);
   // zero when absent or not one of +X, -X, +Y, -Y, +Z, -Z.
@@ -59,10 +59,12 @@ struct C3dFile {
 
 // Parses the bytes of a C3D file. `path` is used in error messages only. Throws InputError
 // naming the path, the byte offset and what was expected; never reads outside `bytes` and
-// never allocates more than the file's own size can hold.
-C3dFile parse_c3d(std::string_view bytes, const std::string& path);
+// never allocates more than the file's own size can hold. The frame rate (the header's, or
+// POINT:RATE when the header's is not positive) is positive, or, with `rate_given` (the caller
+// times the frames, --fps), also 0, as written.
+C3dFile parse_c3d(std::string_view bytes, const std::string& path, bool rate_given = false);
 
 // Reads and parses a C3D file. Throws InputError when it cannot be read or is malformed.
-C3dFile read_c3d(const std::string& path);
+C3dFile read_c3d(const std::string& path, bool rate_given = false);
 
 }  // namespace stillpoint

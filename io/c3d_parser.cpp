@@ -48,7 +48,8 @@ struct Parameter {
 
 class Reader {
  public:
-  Reader(std::string_view bytes, const std::string& path) : b_(bytes), path_(path) {}
+  Reader(std::string_view bytes, const std::string& path, bool rate_given)
+      : b_(bytes), path_(path), rate_given_(rate_given) {}
 
   C3dFile parse() {
     C3dFile out;
@@ -90,8 +91,10 @@ class Reader {
     if (!(rate > 0.0) || !std::isfinite(rate)) {
       rate = real("POINT", "RATE").value_or(0.0);
     }
-    if (!(rate > 0.0) || !std::isfinite(rate) || rate > 1e6) {
-      fail(20, "a positive frame rate in the header or POINT:RATE");
+    // A rate of 0 is an exporter's "unknown": read when the caller times the frames.
+    if (!(rate > 0.0 || (rate_given_ && rate == 0.0)) || !std::isfinite(rate) || rate > 1e6) {
+      fail(20, std::string("a positive frame rate in the header or POINT:RATE") +
+                   (rate == 0.0 ? " (--fps gives the rate)" : ""));
     }
     if (last < first) {
       fail(8, "a last frame (" + std::to_string(last) + ") not before the first (" +
@@ -452,18 +455,19 @@ class Reader {
 
   std::string_view b_;
   const std::string& path_;
+  bool rate_given_ = false;
   Processor proc_ = Processor::intel;
   std::map<std::string, Parameter> params_;
 };
 
 }  // namespace
 
-C3dFile parse_c3d(std::string_view bytes, const std::string& path) {
-  return Reader(bytes, path).parse();
+C3dFile parse_c3d(std::string_view bytes, const std::string& path, bool rate_given) {
+  return Reader(bytes, path, rate_given).parse();
 }
 
-C3dFile read_c3d(const std::string& path) {
-  return parse_c3d(file_bytes(path, "a C3D file"), path);
+C3dFile read_c3d(const std::string& path, bool rate_given) {
+  return parse_c3d(file_bytes(path, "a C3D file"), path, rate_given);
 }
 
 }  // namespace stillpoint

@@ -232,7 +232,8 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
       } else if (ext == ".c3d" || ext == ".trc") {
         // A TRC file reads into a C3D file's form: markers, rate, unit, first frame.
         const bool trc = ext == ".trc";
-        C3dFile c3d = trc ? read_trc(path, options.fps.has_value()) : read_c3d(path);
+        C3dFile c3d =
+            trc ? read_trc(path, options.fps.has_value()) : read_c3d(path, options.fps.has_value());
         const char* unit_field = trc ? "the TRC header's Units" : "POINT:UNITS";
         const std::optional<Unit> unit =
             options.unit ? options.unit : parse_declared_unit(c3d.units);
@@ -245,7 +246,7 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
           declare(f, *unit, trc ? "Units of the TRC file" : "POINT:UNITS of the C3D file");
         }
         frames = c3d.frames;
-        frame_time = c3d.rate > 0.0 ? 1.0 / c3d.rate : 0.0;  // 0: a TRC rate given as unknown
+        frame_time = c3d.rate > 0.0 ? 1.0 / c3d.rate : 0.0;  // 0: a rate given as unknown
         per_file.push_back(c3d_objects(c3d, f, metres_per_unit(*unit)));
         if (per_file.back().empty()) {
           throw InputError(path, 0,
@@ -257,9 +258,10 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
           take.force_plates.push_back({f, c3d.plate_numbers[k], std::move(c3d.plate_loads[k])});
         }
         // C3D times count from the capture's frame 1 (the file's frames are numbered from
-        // first_frame).
+        // first_frame), at the file's rate, or at --fps when the file gives 0.
+        const double event_rate = c3d.rate > 0.0 ? c3d.rate : options.fps.value_or(0.0);
         for (const C3dEvent& e : c3d.events) {
-          const double file_frame = std::round(e.time * c3d.rate) + 1.0;
+          const double file_frame = std::round(e.time * event_rate) + 1.0;
           const double row = file_frame - static_cast<double>(c3d.first_frame);
           take.labelled_events.push_back(
               {f, e.context, e.label, e.time,

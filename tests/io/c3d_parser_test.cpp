@@ -3,7 +3,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
+#include <vector>
 
 #include "io/c3d_file.hpp"
 #include "io/c3d_test_file.hpp"
@@ -179,6 +181,30 @@ TEST(C3dParser, MalformedFilesNameTheByteAndWhatWasExpected) {
   bad_name[at + 6 + 2] = 3;  // the type, after the name and the offset of the next entry
   EXPECT_NE(message(bad_name).find("for 'LA?ELS', found 3"), std::string::npos)
       << message(bad_name);
+}
+
+// A rate of 0 in the header and POINT:RATE is an exporter's "unknown": refused, saying that
+// --fps gives the rate, and read as written when the caller gives it; a negative rate never.
+TEST(C3dParser, AZeroRateIsReadOnlyWhenTheRateIsGiven) {
+  test::C3dSpec spec = two_markers();
+  spec.rate = 0.0;
+  const std::string zero = test::c3d_file(spec);
+  try {
+    parse_c3d(zero, "zero.c3d");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(),
+              "at byte 20: expected a positive frame rate in the header or POINT:RATE (--fps "
+              "gives the rate)");
+  }
+  const C3dFile read = parse_c3d(zero, "zero.c3d", true);
+  EXPECT_EQ(read.rate, 0.0);
+  EXPECT_EQ(read.frames, spec.frames.size());
+  const std::vector<double> good = parse_c3d(test::c3d_file(two_markers()), "good.c3d").positions;
+  ASSERT_EQ(read.positions.size(), good.size());
+  EXPECT_EQ(std::memcmp(read.positions.data(), good.data(), good.size() * sizeof(double)), 0);
+  spec.rate = -50.0;
+  EXPECT_THROW(parse_c3d(test::c3d_file(spec), "negative.c3d", true), InputError);
 }
 
 // POINT:LABELS of dimensions 5 x 3 x 0 holds no bytes, so no labels: the points get the

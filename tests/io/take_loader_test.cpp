@@ -156,6 +156,31 @@ TEST(TakeLoader, C3dEventsLandOnTheTakesFrames) {
   EXPECT_NEAR(take.labelled_events[0].time, 0.66, 1e-6);   // as the file gives it (float)
 }
 
+// A C3D file whose rate is 0 (unknown) is read with --fps, its events timed by that rate:
+// 0.33 s at 50 fps is capture frame 18, take frame 4 from the file's first frame 14.
+TEST(TakeLoader, C3dOfUnknownRateIsTimedByTheGivenRate) {
+  test::C3dSpec spec;
+  spec.labels = {"LHEE"};
+  for (int f = 0; f < 10; ++f) {
+    spec.frames.push_back({static_cast<double>(f), 0, 0});
+  }
+  spec.rate = 0.0;
+  spec.first_frame = 14;
+  spec.event_contexts = {"Left"};
+  spec.event_labels = {"Foot Strike"};
+  spec.event_times = {0.0, 0.33};
+  const TempFile trial(test::c3d_file(spec), "unknown_rate.c3d");
+  EXPECT_THROW(load_take({trial.path()}), InputError);
+  LoadOptions options;
+  options.fps = 50.0;
+  const Take take = load_take({trial.path()}, options);
+  EXPECT_EQ(take.frames, 10u);
+  EXPECT_EQ(take.frame_time, 1.0 / 50.0);
+  EXPECT_EQ(take.file_frame_time, 0.0);
+  ASSERT_EQ(take.labelled_events.size(), 1u);
+  EXPECT_EQ(take.labelled_events[0].frame, 4u);
+}
+
 TEST(TakeLoader, C3dTakesAreInTheirPointUnits) {
   test::C3dSpec spec;
   spec.labels = {"LHEE", "LTOE"};
