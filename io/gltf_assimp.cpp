@@ -16,6 +16,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <assimp/Importer.hpp>
 
 #include "io/coordinate_limit.hpp"
@@ -481,6 +482,9 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
   std::vector<Eigen::Matrix4d> world(nodes.size());
   std::vector<Eigen::Matrix4d> world0(nodes.size());  // on frame 0, for the zones
   std::vector<double> scale_of(out.objects.size(), 1.0);
+  // Objects whose node is stretched (a non-uniform scale, or the shear a non-uniformly scaled
+  // parent gives a child turned in it), from frame 0: their stretch in object coordinates.
+  std::vector<std::optional<Eigen::Matrix3d>> stretch_of(out.objects.size());
   for (std::size_t f = 0; f < out.frames; ++f) {
     const double t = times[f];
     for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -530,17 +534,37 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
       const Eigen::Matrix3d a3 = world[i].topLeftCorner<3, 3>();
       const double det = a3.determinant();
       const double s = std::cbrt(det);
-      if (!(s > 0.0) ||
-          ((a3 / s).transpose() * (a3 / s) - Eigen::Matrix3d::Identity()).norm() > 1e-3) {
-        throw InputError(
-            path, 0,
-            "node " + node + " has a zero, negative or non-uniform scale, expected rigid nodes");
+      if (!(s > 0.0)) {
+        throw InputError(path, 0,
+                         "node " + node + " has a zero or negative scale on frame " +
+                             std::to_string(f) + ", expected rigid nodes");
       }
-      Object& o = out.objects[static_cast<std::size_t>(object_of[i])];
-      o.world[f].rotation = Eigen::Quaterniond(a3 / s).normalized().toRotationMatrix();
+      const std::size_t k = static_cast<std::size_t>(object_of[i]);
+      Object& o = out.objects[k];
+      const bool uniform =
+          ((a3 / s).transpose() * (a3 / s) - Eigen::Matrix3d::Identity()).norm() <= 1e-3;
+      if (uniform && !stretch_of[k]) {
+        o.world[f].rotation = Eigen::Quaterniond(a3 / s).normalized().toRotationMatrix();
+      } else {
+        // A stretched node is rigid when its stretch stays the same: a3 = R P (the polar
+        // decomposition, R a rotation since det > 0), its pose R and its zone stretched by P.
+        const Eigen::JacobiSVD<Eigen::Matrix3d> svd(a3, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        const Eigen::Matrix3d r = svd.matrixU() * svd.matrixV().transpose();
+        const Eigen::Matrix3d p = r.transpose() * a3;
+        if (f == 0) {
+          stretch_of[k] = p;
+        } else if (!stretch_of[k] || (p - *stretch_of[k]).norm() > 1e-3 * stretch_of[k]->norm()) {
+          throw InputError(path, 0,
+                           "node " + node + " changes its non-uniform scale on frame " +
+                               std::to_string(f) +
+                               ", expected rigid nodes (a scale that is uniform, or the same on "
+                               "every frame)");
+        }
+        o.world[f].rotation = r;
+      }
       o.world[f].translation = world[i].topRightCorner<3, 1>();
       if (f == 0) {
-        scale_of[static_cast<std::size_t>(object_of[i])] = s;
+        scale_of[k] = s;
       }
     }
   }
@@ -591,7 +615,8 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
                                      (c & 4) ? hi.z() : lo.z());
         // In the object's coordinates, without its scale (object poses are rigid).
         out.objects[k].zone.push_back(
-            own ? Eigen::Vector3d(scale_of[k] * corner)
+            own ? Eigen::Vector3d(stretch_of[k] ? Eigen::Vector3d(*stretch_of[k] * corner)
+                                                : Eigen::Vector3d(scale_of[k] * corner))
                 : to_object.apply((world0[i] * corner.homogeneous()).head<3>()));
       }
     }

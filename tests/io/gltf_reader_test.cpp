@@ -5,11 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "io/input_error.hpp"
 #include "test_support.hpp"
@@ -234,7 +237,7 @@ TEST(GltfReader, KeysThatAreNoPoseAreAnError) {
       {"rotation", nan, "rotation key 3 of 4 is not finite, expected a unit quaternion"},
       {"rotation", 0.0f, "rotation key 3 of 4 is zero, expected a unit quaternion"},
       {"scale", inf, "scale key 3 of 4 is not a finite number"},
-      {"scale", 0.0f, "has a zero, negative or non-uniform scale"},
+      {"scale", 0.0f, "has a zero or negative scale on frame 2"},
   };
   for (const auto& c : cases) {
     const float good = c.path == std::string("translation") ? 0.5f : 1.0f;
@@ -378,6 +381,107 @@ std::string body_and_cabinet_gltf() {
          R"("}],"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":12})" + views +
          R"(],"accessors":[)" + accessors + R"(],"animations":[{"channels":[)" + channels +
          R"(],"samplers":[)" + samplers + "]}]}";
+}
+
+// A glTF file of `nodes` (JSON, the first the scene's root; mesh 0 is a triangle spanning the
+// unit cube, from (0, 0, 0) to (1, 1, 1)) and one animation keyed at 0, 1/30 and 2/30 s: per
+// channel, its node, path and three keys (3 or 4 floats each).
+struct NodeChannel {
+  int node = 0;
+  std::string path;
+  std::vector<std::vector<float>> keys;
+};
+std::string nodes_gltf(const std::string& nodes, const std::vector<NodeChannel>& channels) {
+  std::vector<float> data = {0.0f, 1.0f / 30, 2.0f / 30, 0, 0, 0, 1, 1, 1, 1, 0, 0};
+  std::string views = R"({"buffer":0,"byteOffset":0,"byteLength":12},)"
+                      R"({"buffer":0,"byteOffset":12,"byteLength":36})";
+  std::string accessors =
+      R"({"bufferView":0,"componentType":5126,"count":3,"type":"SCALAR","min":[0],)"
+      R"("max":[0.0666667]},{"bufferView":1,"componentType":5126,"count":3,"type":"VEC3",)"
+      R"("min":[0,0,0],"max":[1,1,1]})";
+  std::string targets, samplers;
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    const std::size_t offset = data.size() * 4;
+    for (const std::vector<float>& key : channels[c].keys) {
+      data.insert(data.end(), key.begin(), key.end());
+    }
+    const std::size_t width = channels[c].keys.front().size();
+    views += R"(,{"buffer":0,"byteOffset":)" + std::to_string(offset) + R"(,"byteLength":)" +
+             std::to_string(12 * width) + "}";
+    accessors += R"(,{"bufferView":)" + std::to_string(c + 2) +
+                 R"(,"componentType":5126,"count":3,"type":"VEC)" + std::to_string(width) + R"("})";
+    const std::string sep = c ? "," : "";
+    targets += sep + R"({"sampler":)" + std::to_string(c) + R"(,"target":{"node":)" +
+               std::to_string(channels[c].node) + R"(,"path":")" + channels[c].path + R"("}})";
+    samplers += sep + R"({"input":0,"output":)" + std::to_string(c + 2) + "}";
+  }
+  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[)" + nodes +
+         R"(],"meshes":[{"primitives":[{"attributes":{"POSITION":1}}]}],"buffers":[{)" +
+         R"("byteLength":)" + std::to_string(data.size() * 4) +
+         R"(,"uri":"data:application/octet-stream;base64,)" + base64(data) +
+         R"("}],"bufferViews":[)" + views + R"(],"accessors":[)" + accessors +
+         R"(],"animations":[{"channels":[)" + targets + R"(],"samplers":[)" + samplers + "]}]}";
+}
+
+// Turns about z by 0, 30 and 60 degrees, as glTF quaternions (x, y, z, w).
+std::vector<std::vector<float>> turns_about_z() {
+  std::vector<std::vector<float>> keys;
+  for (const double degrees : {0.0, 30.0, 60.0}) {
+    const double half = degrees * 3.14159265358979323846 / 360.0;
+    keys.push_back(
+        {0.0f, 0.0f, static_cast<float>(std::sin(half)), static_cast<float>(std::cos(half))});
+  }
+  return keys;
+}
+
+// A box mesh stretched to its size by a non-uniform scale that stays the same is rigid: its
+// pose is the keyed rotation and its zone is the stretched cube. A stretch that changes (an
+// animated non-uniform scale, or a child turning inside a stretched node, which shears it)
+// is no rigid motion: an error naming the node and the frame.
+TEST(GltfReader, ANodeStretchedTheSameOnEveryFrameIsRigid) {
+  const test::TempFile box(nodes_gltf(R"({"name":"Box","mesh":0,"scale":[2,1,0.5]})",
+                                      {{0, "rotation", turns_about_z()}}),
+                           "stretched_box.gltf");
+  const GltfTake take = read_gltf(box.path(), 0);
+  ASSERT_EQ(take.frames, 3u);
+  ASSERT_EQ(take.objects.size(), 1u);
+  const Object& o = take.objects[0];
+  for (std::size_t f = 0; f < 3; ++f) {
+    const double angle = 30.0 * static_cast<double>(f) * 3.14159265358979323846 / 180.0;
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    EXPECT_TRUE(o.world[f].rotation.isApprox(turn, 1e-6)) << f << "\n" << o.world[f].rotation;
+    EXPECT_NEAR(
+        (o.world[f].rotation.transpose() * o.world[f].rotation - Eigen::Matrix3d::Identity())
+            .norm(),
+        0.0, 1e-12);
+  }
+  ASSERT_EQ(o.zone.size(), 9u);  // the origin and the cube's eight corners
+  Eigen::Vector3d lo = o.zone[1], hi = o.zone[1];
+  for (std::size_t k = 1; k < o.zone.size(); ++k) {
+    lo = lo.cwiseMin(o.zone[k]);
+    hi = hi.cwiseMax(o.zone[k]);
+  }
+  EXPECT_TRUE(lo.isZero(1e-9)) << lo.transpose();
+  EXPECT_TRUE(hi.isApprox(Eigen::Vector3d(2, 1, 0.5), 1e-9)) << hi.transpose();
+
+  const test::TempFile growing(
+      nodes_gltf(R"({"name":"Box","mesh":0})", {{0, "scale", {{2, 1, 1}, {2, 1, 1}, {3, 1, 1}}}}),
+      "growing_box.gltf");
+  const test::TempFile sheared(
+      nodes_gltf(R"({"name":"Base","scale":[2,1,1],"children":[1]},{"name":"Lid","mesh":0})",
+                 {{1, "rotation", turns_about_z()}}),
+      "sheared_lid.gltf");
+  for (const test::TempFile* f : {&growing, &sheared}) {
+    try {
+      read_gltf(f->path(), 0);
+      ADD_FAILURE() << f->path() << ": expected an InputError";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("changes its non-uniform scale on frame"),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(GltfReader, AnimatedNodesOutsideTheSkinsAreProps) {
