@@ -406,9 +406,22 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
   // skin bone, has no object above it and holds nodes that are objects (Blender's armature
   // object in its FBX export, keyed constant on every frame; its glTF export does not key
   // it). A joint inside a skeleton keyed constant (the CMU skeleton's LHipJoint) stays one.
+  // Nor is a camera or a light (a scene's render set-up, keyed as often as not), unless it
+  // carries a mesh or is a bone.
+  std::set<std::string> eyes_and_lamps;
+  for (unsigned c = 0; c < scene->mNumCameras; ++c) {
+    eyes_and_lamps.insert(scene->mCameras[c]->mName.C_Str());
+  }
+  for (unsigned l = 0; l < scene->mNumLights; ++l) {
+    eyes_and_lamps.insert(scene->mLights[l]->mName.C_Str());
+  }
   const auto candidate = [&](std::size_t i) {
     const std::string name = nodes[i]->mName.C_Str();
-    return !is_fbx_chain_helper(name) && (animated.count(name) != 0 || bones.count(name) != 0);
+    const bool bone = bones.count(name) != 0;
+    if (!bone && nodes[i]->mNumMeshes == 0 && eyes_and_lamps.count(name) != 0) {
+      return false;
+    }
+    return !is_fbx_chain_helper(name) && (animated.count(name) != 0 || bone);
   };
   std::vector<char> candidate_below(nodes.size(), 0);
   for (std::size_t i = nodes.size(); i-- > 1;) {  // children come after their parents

@@ -45,7 +45,8 @@ struct GltfTake {
 // nodes (clips of other takes) only one is read: the one named `clip` (its name, or its
 // 1-based number in the file when no animation has that name) when given, otherwise the one
 // moving the most nodes, the first of those. Every animation is listed in `clips`.
-// Objects are the nodes that are animated or are bones of a skin, but for containers (a node
+// Objects are the nodes that are animated or are bones of a skin, but for cameras and lights
+// (without a mesh) and containers (a node
 // keyed without ever moving, with no mesh, no bone, no object above it and objects below it:
 // an armature node); an object's parent is its nearest object ancestor. In a file with skins,
 // every object with no bone above or below it is a prop (prop_from_file); otherwise props are

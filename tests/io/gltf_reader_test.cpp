@@ -383,7 +383,8 @@ std::string body_and_cabinet_gltf() {
          R"(],"samplers":[)" + samplers + "]}]}";
 }
 
-// A glTF file of `nodes` (JSON, the first the scene's root; mesh 0 is a triangle spanning the
+// A glTF file of `nodes` (JSON, the first the scene's root; `extra`, top-level members and a
+// comma; mesh 0 is a triangle spanning the
 // unit cube, from (0, 0, 0) to (1, 1, 1)) and one animation keyed at 0, 1/30 and 2/30 s: per
 // channel, its node, path and three keys (3 or 4 floats each).
 struct NodeChannel {
@@ -391,7 +392,8 @@ struct NodeChannel {
   std::string path;
   std::vector<std::vector<float>> keys;
 };
-std::string nodes_gltf(const std::string& nodes, const std::vector<NodeChannel>& channels) {
+std::string nodes_gltf(const std::string& nodes, const std::vector<NodeChannel>& channels,
+                       const std::string& extra = {}) {
   std::vector<float> data = {0.0f, 1.0f / 30, 2.0f / 30, 0, 0, 0, 1, 1, 1, 1, 0, 0};
   std::string views = R"({"buffer":0,"byteOffset":0,"byteLength":12},)"
                       R"({"buffer":0,"byteOffset":12,"byteLength":36})";
@@ -415,7 +417,8 @@ std::string nodes_gltf(const std::string& nodes, const std::vector<NodeChannel>&
                std::to_string(channels[c].node) + R"(,"path":")" + channels[c].path + R"("}})";
     samplers += sep + R"({"input":0,"output":)" + std::to_string(c + 2) + "}";
   }
-  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[)" + nodes +
+  return R"({"asset":{"version":"2.0"},)" + extra +
+         R"("scene":0,"scenes":[{"nodes":[0]}],"nodes":[)" + nodes +
          R"(],"meshes":[{"primitives":[{"attributes":{"POSITION":1}}]}],"buffers":[{)" +
          R"("byteLength":)" + std::to_string(data.size() * 4) +
          R"(,"uri":"data:application/octet-stream;base64,)" + base64(data) +
@@ -482,6 +485,24 @@ TEST(GltfReader, ANodeStretchedTheSameOnEveryFrameIsRigid) {
           << e.what();
     }
   }
+}
+
+// A scene's camera and light are no objects, however they are keyed: only the box is a prop.
+TEST(GltfReader, CamerasAndLightsAreNoObjects) {
+  const std::vector<std::vector<float>> path = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  const test::TempFile f(
+      nodes_gltf(R"({"name":"Root","children":[1,2,3]},{"name":"Box","mesh":0},)"
+                 R"({"name":"Cam","camera":0},)"
+                 R"({"name":"Lamp","extensions":{"KHR_lights_punctual":{"light":0}}})",
+                 {{1, "translation", path}, {2, "translation", path}, {3, "translation", path}},
+                 R"("cameras":[{"type":"perspective","perspective":{"yfov":0.8,"znear":0.1}}],)"
+                 R"("extensionsUsed":["KHR_lights_punctual"],)"
+                 R"("extensions":{"KHR_lights_punctual":{"lights":[{"type":"point"}]}},)"),
+      "scene.gltf");
+  const GltfTake take = read_gltf(f.path(), 0);
+  ASSERT_EQ(take.objects.size(), 1u);
+  EXPECT_EQ(take.objects[0].name, "Box");
+  EXPECT_TRUE(take.objects[0].world[2].translation.isApprox(Eigen::Vector3d(2, 0, 0)));
 }
 
 TEST(GltfReader, AnimatedNodesOutsideTheSkinsAreProps) {
