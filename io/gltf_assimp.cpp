@@ -496,8 +496,10 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
   std::vector<Eigen::Matrix4d> world0(nodes.size());  // on frame 0, for the zones
   std::vector<double> scale_of(out.objects.size(), 1.0);
   // Objects whose node is stretched (a non-uniform scale, or the shear a non-uniformly scaled
-  // parent gives a child turned in it), from frame 0: their stretch in object coordinates.
+  // parent gives a child turned in it), from frame 0: their stretch in object coordinates
+  // (with a mirror, when its determinant is negative).
   std::vector<std::optional<Eigen::Matrix3d>> stretch_of(out.objects.size());
+  std::vector<char> mirrored(out.objects.size(), 0);  // a negative scale, from frame 0
   for (std::size_t f = 0; f < out.frames; ++f) {
     const double t = times[f];
     for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -546,23 +548,33 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
       }
       const Eigen::Matrix3d a3 = world[i].topLeftCorner<3, 3>();
       const double det = a3.determinant();
-      const double s = std::cbrt(det);
-      if (!(s > 0.0)) {
+      const double s = std::cbrt(det);  // negative for a mirror
+      if (!(std::abs(s) > 0.0)) {
         throw InputError(path, 0,
-                         "node " + node + " has a zero or negative scale on frame " +
-                             std::to_string(f) + ", expected rigid nodes");
+                         "node " + node + " has a zero scale on frame " + std::to_string(f) +
+                             ", expected rigid nodes");
       }
       const std::size_t k = static_cast<std::size_t>(object_of[i]);
       Object& o = out.objects[k];
+      if (f == 0) {
+        mirrored[k] = s < 0.0;
+      } else if (mirrored[k] != (s < 0.0)) {
+        throw InputError(path, 0,
+                         "node " + node + (mirrored[k] ? " stops being" : " becomes") +
+                             " mirrored (a negative scale) on frame " + std::to_string(f) +
+                             ", expected rigid nodes");
+      }
       const bool uniform =
           ((a3 / s).transpose() * (a3 / s) - Eigen::Matrix3d::Identity()).norm() <= 1e-3;
       if (uniform && !stretch_of[k]) {
         o.world[f].rotation = Eigen::Quaterniond(a3 / s).normalized().toRotationMatrix();
       } else {
-        // A stretched node is rigid when its stretch stays the same: a3 = R P (the polar
-        // decomposition, R a rotation since det > 0), its pose R and its zone stretched by P.
+        // A stretched node is rigid when its stretch stays the same: a3 = R P, its pose R and
+        // its zone stretched by P. From the polar decomposition a3 = Q S (unique): R = Q and
+        // P = S, or for a mirror (det < 0, Q a reflection) R = -Q, a rotation, and P = -S.
         const Eigen::JacobiSVD<Eigen::Matrix3d> svd(a3, Eigen::ComputeFullU | Eigen::ComputeFullV);
-        const Eigen::Matrix3d r = svd.matrixU() * svd.matrixV().transpose();
+        const Eigen::Matrix3d q = svd.matrixU() * svd.matrixV().transpose();
+        const Eigen::Matrix3d r = s < 0.0 ? Eigen::Matrix3d(-q) : q;
         const Eigen::Matrix3d p = r.transpose() * a3;
         if (f == 0) {
           stretch_of[k] = p;

@@ -16,10 +16,10 @@
 // convention; 1 when the file gives none), positions kept in them. Node scales are factored
 // out of the poses: positions stay in those units and the zones are scaled with their nodes.
 // A node stretched by a non-uniform scale (a box mesh scaled to its size; the shear of a
-// child turned inside such a node) is rigid when the stretch stays the same on every frame:
-// its pose is the rotation of the polar decomposition and its zone is stretched. FBX pre-rotations
-// and pivots count as the format defines them; the helper nodes into which Assimp splits them
-// ("_$AssimpFbx$_") are never objects.
+// child turned inside such a node) or mirrored by a negative one is rigid when the stretch
+// stays the same on every frame: its pose is the rotation of the polar decomposition and its
+// zone is stretched (and mirrored). FBX pre-rotations and pivots count as the format defines
+// them; the helper nodes into which Assimp splits them ("_$AssimpFbx$_") are never objects.
 
 #include <cstddef>
 #include <string>
@@ -55,9 +55,9 @@ struct GltfTake {
 // An object's zone spans the bounding boxes of its meshes and of those on nodes below it
 // that are not animated (an animated empty carrying its mesh on a child node; skinned
 // meshes only on the object's own node). Throws InputError naming the file for anything
-// Assimp cannot read, a file without animation, keys on no regular grid, a zero or negative
-// scale, a non-uniform scale that changes over the frames or an FBX UnitScaleFactor that is not a
-// positive number, and for a `clip` the file does not have.
+// Assimp cannot read, a file without animation, keys on no regular grid, a zero scale, a
+// non-uniform scale that changes over the frames, a mirror that comes or goes or an FBX
+// UnitScaleFactor that is not a positive number, and for a `clip` the file does not have.
 GltfTake read_gltf(const std::string& path, std::size_t file_index, const std::string& clip = {});
 
 // "FBX" for a path ending in .fbx (any case), else "glTF": the format named in messages.

@@ -237,7 +237,7 @@ TEST(GltfReader, KeysThatAreNoPoseAreAnError) {
       {"rotation", nan, "rotation key 3 of 4 is not finite, expected a unit quaternion"},
       {"rotation", 0.0f, "rotation key 3 of 4 is zero, expected a unit quaternion"},
       {"scale", inf, "scale key 3 of 4 is not a finite number"},
-      {"scale", 0.0f, "has a zero or negative scale on frame 2"},
+      {"scale", 0.0f, "has a zero scale on frame 2"},
   };
   for (const auto& c : cases) {
     const float good = c.path == std::string("translation") ? 0.5f : 1.0f;
@@ -484,6 +484,53 @@ TEST(GltfReader, ANodeStretchedTheSameOnEveryFrameIsRigid) {
                 std::string::npos)
           << e.what();
     }
+  }
+}
+
+// A mirrored node (a negative scale, as a left shoe made from a right one) is rigid too: its
+// pose a rotation, its zone the mirrored mesh, so that the pose carries the zone onto the
+// file's own placement of the mesh; one that becomes or stops being mirrored is an error.
+TEST(GltfReader, AMirroredNodeIsRigid) {
+  for (const char* scale : {"[-2,1,0.5]", "[-1,-1,-1]"}) {
+    SCOPED_TRACE(scale);
+    const test::TempFile box(
+        nodes_gltf(std::string(R"({"name":"Box","mesh":0,"scale":)") + scale + "}",
+                   {{0, "rotation", turns_about_z()}}),
+        "mirrored_box.gltf");
+    const GltfTake take = read_gltf(box.path(), 0);
+    ASSERT_EQ(take.objects.size(), 1u);
+    const Object& o = take.objects[0];
+    const Eigen::Vector3d stretch =
+        scale[2] == '2' ? Eigen::Vector3d(-2, 1, 0.5) : Eigen::Vector3d(-1, -1, -1);
+    for (std::size_t f = 0; f < 3; ++f) {
+      EXPECT_NEAR(o.world[f].rotation.determinant(), 1.0, 1e-12);
+      const double angle = 30.0 * static_cast<double>(f) * 3.14159265358979323846 / 180.0;
+      const Eigen::Matrix3d turn =
+          Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      // Every corner of the mesh, placed as the file places it, is a zone point carried there.
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner(c & 1, (c >> 1) & 1, (c >> 2) & 1);
+        const Eigen::Vector3d placed = turn * stretch.cwiseProduct(corner);
+        bool found = false;
+        for (const Eigen::Vector3d& z : o.zone) {
+          found = found || (o.world[f].apply(z) - placed).norm() < 1e-6;
+        }
+        EXPECT_TRUE(found) << "frame " << f << ", corner " << corner.transpose();
+      }
+    }
+  }
+  const test::TempFile flipping(
+      nodes_gltf(R"({"name":"Box","mesh":0})", {{0, "scale", {{1, 1, 1}, {1, 1, 1}, {-1, 1, 1}}}}),
+      "flipping_box.gltf");
+  try {
+    read_gltf(flipping.path(), 0);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find(
+            "node 'Box' becomes mirrored (a negative scale) on frame 2, expected rigid nodes"),
+        std::string::npos)
+        << e.what();
   }
 }
 
