@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 
 namespace stillpoint {
 namespace {
@@ -12,8 +13,10 @@ struct KeyTime {
   std::size_t keys;  // how many keys give it
 };
 
-// The grid through `distinct` (sorted), as frame_grid describes it.
-std::vector<double> grid_through(const std::vector<double>& distinct) {
+// The grid through `distinct` (sorted), as frame_grid describes it, of frames_after_first + 1
+// frames when given, else of the span over the smallest spacing, rounded.
+std::vector<double> grid_through(const std::vector<double>& distinct,
+                                 std::optional<std::size_t> frames_after_first = std::nullopt) {
   if (distinct.size() < 2) {
     return {};
   }
@@ -26,7 +29,8 @@ std::vector<double> grid_through(const std::vector<double>& distinct) {
   if (!(span <= std::max(64.0 * static_cast<double>(distinct.size()), 100000.0))) {
     return {};
   }
-  const auto last = static_cast<std::size_t>(std::llround(span));
+  const auto last =
+      frames_after_first ? *frames_after_first : static_cast<std::size_t>(std::llround(span));
   dt = (distinct.back() - first) / static_cast<double>(last);  // the grid, fitted end to end
   std::vector<double> grid(last + 1);
   for (std::size_t k = 0; k <= last; ++k) {
@@ -85,7 +89,25 @@ std::vector<double> frame_grid(std::vector<double> key_times) {
     }
     run = k;
   }
-  return grid_through(distinct);
+  std::vector<double> grid = grid_through(distinct);
+  if (grid.empty() && distinct.size() >= 2) {
+    // Over thousands of frames the smallest spacing, shortened by the rounding of float32
+    // times (1.2e-7 of the time: 4e-6 s at 33 s, 5e-4 of a 120 fps frame), can miscount
+    // the frames by one: count them gap by gap instead.
+    double dt = INFINITY;
+    for (std::size_t k = 1; k < distinct.size(); ++k) {
+      dt = std::min(dt, distinct[k] - distinct[k - 1]);
+    }
+    double frames = 0.0;
+    for (std::size_t k = 1; k < distinct.size(); ++k) {
+      frames += std::round((distinct[k] - distinct[k - 1]) / dt);
+    }
+    if (frames >= 1.0 &&
+        frames <= std::max(64.0 * static_cast<double>(distinct.size()), 100000.0)) {
+      grid = grid_through(distinct, static_cast<std::size_t>(frames));
+    }
+  }
+  return grid;
 }
 
 }  // namespace stillpoint

@@ -8,9 +8,10 @@ namespace stillpoint {
 
 // The frame times (seconds, ascending) of a take from the key times of all its channels
 // (seconds, any order, each channel's keys included once per key): the grid first + k * dt on
-// which every key lies to 1 % of dt, dt the smallest spacing of distinct frames. A channel may
-// skip frames (exporters drop keys an interpolation restores); the frame times are the keys'
-// own where a key falls on the frame. Times are one frame:
+// which every key lies to 1 % of dt, dt the smallest spacing of distinct frames (the frames
+// counted gap by gap when float32 rounding of thousands of times miscounts them end to end). A
+// channel may skip frames (exporters drop keys an interpolation restores); the frame times are the
+// keys' own where a key falls on the frame. Times are one frame:
 // - when two float32 steps apart or less (channels round a frame's time differently);
 // - when closer than 5 % of the median spacing of distinct times and one of them is given by
 //   more keys than each other, at that one's time: Blender's FBX export writes, for some

@@ -53,6 +53,23 @@ TEST(FrameGrid, CloseKeysOfEqualWeightAreFramesOfTheirOwn) {
   EXPECT_NEAR(grid[300], 10.0, 1e-12);
 }
 
+// Blender's glTF export of a 4000-frame take at 120 fps: frame f at float32(f / 120) s. The
+// rounding shortens the smallest spacing by 2.4e-4 of a frame, which over 4000 frames
+// counted one frame too many, on whose grid the keys do not lie: no grid at all.
+TEST(FrameGrid, ThousandsOfFloat32TimesAreCountedFrameByFrame) {
+  std::vector<double> keys;
+  for (int c = 0; c < 3; ++c) {
+    for (int f = 1; f <= 4000; ++f) {
+      keys.push_back(static_cast<float>(f / 120.0));
+    }
+  }
+  const std::vector<double> grid = frame_grid(keys);
+  ASSERT_EQ(grid.size(), 4000u);
+  for (int f = 1; f <= 4000; ++f) {
+    EXPECT_EQ(grid[static_cast<std::size_t>(f - 1)], static_cast<float>(f / 120.0)) << f;
+  }
+}
+
 TEST(FrameGrid, KeysOffAnyGridGiveNone) {
   EXPECT_TRUE(frame_grid({0.0, 0.1, 0.25}).empty());
   EXPECT_TRUE(frame_grid({0.5}).empty());
