@@ -30,6 +30,7 @@ namespace {
 struct Channel {
   const aiNodeAnim* anim = nullptr;
   double ticks_per_second = 1.0;
+  unsigned animation = 0;  // its index in the scene
 };
 
 // Whether every key of `keys` holds the value of the first.
@@ -324,7 +325,7 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
     for (unsigned c = 0; c < anim->mNumChannels; ++c) {
       const aiNodeAnim* ch = anim->mChannels[c];
       check_keys(*ch, path);
-      channels[ch->mNodeName.C_Str()] = {ch, tps};
+      channels[ch->mNodeName.C_Str()] = {ch, tps, a};
       append_key_times(ch->mPositionKeys, ch->mNumPositionKeys, tps, key_times);
       append_key_times(ch->mRotationKeys, ch->mNumRotationKeys, tps, key_times);
       append_key_times(ch->mScalingKeys, ch->mNumScalingKeys, tps, key_times);
@@ -389,6 +390,27 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
     }
     for (unsigned c = n->mNumChildren; c-- > 0;) {
       stack.emplace_back(n->mChildren[c], static_cast<int>(nodes.size() - 1));
+    }
+  }
+  // Assimp ties an animation's keys to the node of their name: when several nodes have it
+  // (two rigs with the same bone names), which one moves cannot be told, and reading the keys
+  // onto the first would leave the others still without a word.
+  {
+    std::map<std::string, std::size_t> named;
+    for (const aiNode* n : nodes) {
+      ++named[n->mName.C_Str()];
+    }
+    for (const auto& [name, channel] : channels) {
+      const auto it = named.find(name);
+      if (it != named.end() && it->second > 1) {
+        throw InputError(path, 0,
+                         std::to_string(it->second) + " nodes are named " + quote_bytes(name) +
+                             " and animation " +
+                             quote_bytes(scene->mAnimations[channel.animation]->mName.C_Str()) +
+                             " keys that name: which of them moves cannot be told (Assimp "
+                             "ties keys to nodes by name), expected animated nodes with names of "
+                             "their own (rename them, or write each rig to a file of its own)");
+      }
     }
   }
   // A chain whose keys all sit on its end node holds the whole local transform there (Assimp

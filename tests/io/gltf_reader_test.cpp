@@ -534,6 +534,34 @@ TEST(GltfReader, AMirroredNodeIsRigid) {
   }
 }
 
+// Two nodes of one name, one of them keyed: Assimp gives the keys to a name, so which node
+// moves cannot be told (two rigs with the same bone names), an error rather than a rig left
+// still. Nodes sharing a name that no animation keys are no matter.
+TEST(GltfReader, KeysOfANameTwoNodesHaveAreAnError) {
+  const std::vector<std::vector<float>> path = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  const test::TempFile twins(
+      nodes_gltf(R"({"name":"Root","children":[1,2]},{"name":"Box","mesh":0},)"
+                 R"({"name":"Box","mesh":0})",
+                 {{2, "translation", path}}),
+      "twins.gltf");
+  try {
+    read_gltf(twins.path(), 0);
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("2 nodes are named 'Box' and animation"),
+              std::string::npos)
+        << e.what();
+  }
+  const test::TempFile still_twins(
+      nodes_gltf(R"({"name":"Root","children":[1,2,3]},{"name":"Ball","mesh":0},)"
+                 R"({"name":"Box","mesh":0},{"name":"Box","mesh":0})",
+                 {{1, "translation", path}}),
+      "still_twins.gltf");
+  const GltfTake take = read_gltf(still_twins.path(), 0);
+  ASSERT_EQ(take.objects.size(), 1u);
+  EXPECT_EQ(take.objects[0].name, "Ball");
+}
+
 // A scene's camera and light are no objects, however they are keyed: only the box is a prop.
 TEST(GltfReader, CamerasAndLightsAreNoObjects) {
   const std::vector<std::vector<float>> path = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
