@@ -106,7 +106,6 @@ def mutate(take, rng):
     Returns whether only the buffer changed and a key became NaN or infinite, or a time or a
     translation beyond 1e12: the program must then refuse the take."""
     json_changed = False
-    bad_key = False
     for _ in range(rng.randint(1, 3)):
         if rng.random() < 1 / 3:
             buffer = take["buffers"][0] if take.get("buffers") else None
@@ -118,8 +117,6 @@ def mutate(take, rng):
                     at = 4 * rng.randrange(len(raw) // 4)
                     value = rng.choice(ODD_FLOATS)
                     raw[at:at + 4] = struct.pack("<f", value)
-                    limit = 1e12 if at < BOUNDED_KEY_BYTES else float("inf")
-                    bad_key |= at < KEY_BYTES and not abs(value) < limit
                 else:
                     raw[rng.randrange(len(raw))] = rng.randrange(256)
             buffer["uri"] = ("data:application/octet-stream;base64," +
@@ -135,7 +132,20 @@ def mutate(take, rng):
             del parent[path[-1]]
         elif isinstance(parent, list):
             parent.append(copy.deepcopy(parent[path[-1]]))
-    return bad_key and not json_changed
+    return not json_changed and has_bad_key(take)
+
+
+def has_bad_key(take):
+    """Whether a key of the (JSON-unchanged) take's buffer is NaN or infinite, or a time or a
+    translation beyond 1e12, as its bytes finally are (a later change may overwrite an earlier
+    one's float, or a random byte make one)."""
+    raw = base64.b64decode(take["buffers"][0]["uri"].split(",", 1)[1])
+    for at in range(0, KEY_BYTES, 4):
+        (value,) = struct.unpack("<f", raw[at:at + 4])
+        limit = 1e12 if at < BOUNDED_KEY_BYTES else float("inf")
+        if not abs(value) < limit:
+            return True
+    return False
 
 
 def keeps_contract(program, path, must_refuse):
