@@ -4,8 +4,11 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <set>
@@ -18,8 +21,10 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <assimp/Importer.hpp>
+#include <nlohmann/json.hpp>
 
 #include "io/coordinate_limit.hpp"
+#include "io/file_bytes.hpp"
 #include "io/frame_grid.hpp"
 #include "io/input_error.hpp"
 #include "kernel/slerp.hpp"
@@ -84,8 +89,9 @@ double key_blend(const Key* keys, unsigned n, std::size_t k, double t, double tp
 // of nonzero length (normalised when sampled) and finite scales (whether the node stays rigid
 // is decided on its poses). Throws InputError naming the node and the key otherwise: a NaN in
 // a binary buffer is no JSON error and reaches the keys as Assimp read it.
-void check_keys(const aiNodeAnim& a, const std::string& path) {
-  const std::string node = quote_bytes(a.mNodeName.C_Str());
+// `name`: the node's name as the file gives it.
+void check_keys(const aiNodeAnim& a, const std::string& name, const std::string& path) {
+  const std::string node = quote_bytes(name);
   const auto fail = [&](const char* what, unsigned k, unsigned n, const std::string& expected) {
     throw InputError(path, 0,
                      "node " + node + ": " + what + " key " + std::to_string(k + 1) + " of " +
@@ -263,19 +269,195 @@ unsigned clip_index(const std::vector<Clip>& clips, const std::string& clip,
                        ") of one of its animations: " + names);
 }
 
+// The JSON of a glTF file: a .gltf file's text, a .glb file's first chunk; empty when the
+// bytes are neither.
+std::string gltf_json(const std::string& bytes) {
+  const auto u32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, bytes.data() + at, sizeof v);  // glTF is little-endian, as x86
+    return v;
+  };
+  if (bytes.compare(0, 4, "glTF") != 0) {
+    return bytes;
+  }
+  if (bytes.size() < 20 || u32(16) != 0x4E4F534Au) {  // "JSON"
+    return {};
+  }
+  return bytes.substr(20, std::min<std::size_t>(u32(12), bytes.size() - 20));
+}
+
+// Node names that several nodes share, keyed by an animation (two rigs with the same bone
+// names): Assimp hands a glTF animation's keys on by node name, though the file's channels
+// target nodes by index (glTF 2.0, "animations"). From the file's own JSON, a channel of a
+// shared name whose animation targets a single node of that name is that node's: the node
+// gets a name of its own ("WRIST" + '\x1f' + its index in the file) and so does the channel.
+// Returns the names given, each with the node's own; empty when nothing was renamed: an FBX
+// file, no shared name keyed, or a file whose nodes, scenes or animations do not match
+// Assimp's (the shared names are then refused where channels are read).
+std::map<std::string, std::string> give_keyed_nodes_names_of_their_own(aiScene& scene,
+                                                                       const std::string& path,
+                                                                       bool fbx) {
+  std::vector<aiNode*> ai_nodes;  // depth-first, children in order
+  std::vector<aiNode*> stack{scene.mRootNode};
+  while (!stack.empty() && ai_nodes.size() <= 100000) {
+    aiNode* n = stack.back();
+    stack.pop_back();
+    ai_nodes.push_back(n);
+    for (unsigned c = n->mNumChildren; c-- > 0;) {
+      stack.push_back(n->mChildren[c]);
+    }
+  }
+  std::map<std::string, std::size_t> named;
+  for (const aiNode* n : ai_nodes) {
+    ++named[n->mName.C_Str()];
+  }
+  const auto shared = [&](const std::string& name) {
+    const auto it = named.find(name);
+    return it != named.end() && it->second > 1;
+  };
+  bool keyed_shared = false;
+  for (unsigned a = 0; a < scene.mNumAnimations; ++a) {
+    for (unsigned c = 0; c < scene.mAnimations[a]->mNumChannels; ++c) {
+      keyed_shared = keyed_shared || shared(scene.mAnimations[a]->mChannels[c]->mNodeName.C_Str());
+    }
+  }
+  if (fbx || !keyed_shared || ai_nodes.size() > 100000) {
+    return {};
+  }
+  const nlohmann::json j =
+      nlohmann::json::parse(gltf_json(file_bytes(path, "a glTF file")), nullptr, false);
+  if (!j.is_object() || !j.contains("nodes") || !j["nodes"].is_array() || !j.contains("scenes") ||
+      !j["scenes"].is_array() || !j.contains("animations") || !j["animations"].is_array() ||
+      j["animations"].size() != scene.mNumAnimations) {
+    return {};
+  }
+  const nlohmann::json& nodes = j["nodes"];
+  const auto index = [&](const nlohmann::json& v) -> std::optional<std::size_t> {
+    if (!v.is_number_unsigned() || v.get<std::size_t>() >= nodes.size()) {
+      return std::nullopt;
+    }
+    return v.get<std::size_t>();
+  };
+  const std::size_t scene_index =
+      j.contains("scene") && j["scene"].is_number_unsigned() ? j["scene"].get<std::size_t>() : 0;
+  if (scene_index >= j["scenes"].size() || !j["scenes"][scene_index].contains("nodes") ||
+      !j["scenes"][scene_index]["nodes"].is_array()) {
+    return {};
+  }
+  // The file's nodes in Assimp's order: its scene's roots, under a root of Assimp's own when
+  // there are several.
+  std::vector<std::size_t> order;
+  std::vector<char> seen(nodes.size(), 0);
+  std::vector<std::size_t> todo;
+  const nlohmann::json& roots = j["scenes"][scene_index]["nodes"];
+  for (auto r = roots.rbegin(); r != roots.rend(); ++r) {
+    const auto i = index(*r);
+    if (!i) {
+      return {};
+    }
+    todo.push_back(*i);
+  }
+  while (!todo.empty()) {
+    const std::size_t i = todo.back();
+    todo.pop_back();
+    if (seen[i]) {
+      return {};  // a node reached twice: no tree
+    }
+    seen[i] = 1;
+    order.push_back(i);
+    const nlohmann::json& node = nodes[i];
+    if (node.is_object() && node.contains("children") && node["children"].is_array()) {
+      const nlohmann::json& children = node["children"];
+      for (auto c = children.rbegin(); c != children.rend(); ++c) {
+        const auto k = index(*c);
+        if (!k) {
+          return {};
+        }
+        todo.push_back(*k);
+      }
+    }
+  }
+  const std::size_t wrapper = roots.size() == 1 ? 0 : 1;
+  if (ai_nodes.size() != order.size() + wrapper) {
+    return {};
+  }
+  std::vector<aiNode*> ai_of(nodes.size(), nullptr);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const nlohmann::json& node = nodes[order[k]];
+    aiNode* ai = ai_nodes[k + wrapper];
+    const std::string name = node.is_object() && node.contains("name") && node["name"].is_string()
+                                 ? node["name"].get<std::string>()
+                                 : std::string();
+    if (!name.empty() && name != ai->mName.C_Str()) {
+      return {};
+    }
+    ai_of[order[k]] = ai;
+  }
+  std::map<std::string, std::string> given;
+  for (unsigned a = 0; a < scene.mNumAnimations; ++a) {
+    std::vector<std::size_t> targets;
+    const nlohmann::json& anim = j["animations"][a];
+    if (anim.is_object() && anim.contains("channels") && anim["channels"].is_array()) {
+      for (const nlohmann::json& ch : anim["channels"]) {
+        if (ch.is_object() && ch.contains("target") && ch["target"].is_object() &&
+            ch["target"].contains("node")) {
+          if (const auto i = index(ch["target"]["node"]); i && ai_of[*i]) {
+            targets.push_back(*i);
+          }
+        }
+      }
+    }
+    std::sort(targets.begin(), targets.end());
+    targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
+    for (unsigned c = 0; c < scene.mAnimations[a]->mNumChannels; ++c) {
+      aiNodeAnim* channel = scene.mAnimations[a]->mChannels[c];
+      const std::string name = channel->mNodeName.C_Str();
+      if (!shared(name)) {
+        continue;
+      }
+      std::vector<std::size_t> mine;
+      for (const std::size_t i : targets) {
+        const std::string current = ai_of[i]->mName.C_Str();
+        const auto it = given.find(current);
+        if ((it == given.end() ? current : it->second) == name) {
+          mine.push_back(i);
+        }
+      }
+      if (mine.size() != 1) {
+        continue;  // refused where channels are read
+      }
+      const std::string unique = name + '\x1f' + std::to_string(mine[0]);
+      given[unique] = name;
+      ai_of[mine[0]]->mName.Set(unique);
+      channel->mNodeName.Set(unique);
+    }
+  }
+  return given;
+}
+
 }  // namespace
 
 GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
   const std::string format = assimp_format_of(path);
   const bool fbx = format == "FBX";
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
-  if (scene == nullptr || scene->mRootNode == nullptr) {
+  if (importer.ReadFile(path, aiProcess_ValidateDataStructure) == nullptr ||
+      importer.GetScene()->mRootNode == nullptr) {
     throw InputError(path, 0, "cannot read as " + format + ": " + importer.GetErrorString());
   }
+  // Owned here: names are changed (give_keyed_nodes_names_of_their_own).
+  const std::unique_ptr<aiScene> owned(importer.GetOrphanedScene());
+  const aiScene* scene = owned.get();
   if (scene->mNumAnimations == 0) {
     throw InputError(path, 0, "no animation, expected an animated " + format + " take");
   }
+  // A node's name as the file gives it (objects, bones, cameras and lights by it).
+  const std::map<std::string, std::string> own_names =
+      give_keyed_nodes_names_of_their_own(*owned, path, fbx);
+  const auto own_name = [&](const std::string& name) -> const std::string& {
+    const auto it = own_names.find(name);
+    return it == own_names.end() ? name : it->second;
+  };
   // Channels by node name. Animations that key nodes of their own are parts of one take
   // (HUMOTO keeps its object's keys in an animation beside the body's); an animation that
   // keys a node another one read keys is another take (a file of clips: idle, walk, run) and
@@ -324,7 +506,7 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
     const double tps = anim->mTicksPerSecond > 0 ? anim->mTicksPerSecond : 1.0;
     for (unsigned c = 0; c < anim->mNumChannels; ++c) {
       const aiNodeAnim* ch = anim->mChannels[c];
-      check_keys(*ch, path);
+      check_keys(*ch, own_name(ch->mNodeName.C_Str()), path);
       channels[ch->mNodeName.C_Str()] = {ch, tps, a};
       append_key_times(ch->mPositionKeys, ch->mNumPositionKeys, tps, key_times);
       append_key_times(ch->mRotationKeys, ch->mNumRotationKeys, tps, key_times);
@@ -392,9 +574,10 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
       stack.emplace_back(n->mChildren[c], static_cast<int>(nodes.size() - 1));
     }
   }
-  // Assimp ties an animation's keys to the node of their name: when several nodes have it
-  // (two rigs with the same bone names), which one moves cannot be told, and reading the keys
-  // onto the first would leave the others still without a word.
+  // Assimp ties an animation's keys to the node of their name: when several nodes still have
+  // it (an FBX file's rigs with the same bone names; give_keyed_nodes_names_of_their_own
+  // tells a glTF file's apart), which one moves cannot be told, and reading the keys would
+  // move them all alike without a word.
   {
     std::map<std::string, std::size_t> named;
     for (const aiNode* n : nodes) {
@@ -439,8 +622,8 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
   }
   const auto candidate = [&](std::size_t i) {
     const std::string name = nodes[i]->mName.C_Str();
-    const bool bone = bones.count(name) != 0;
-    if (!bone && nodes[i]->mNumMeshes == 0 && eyes_and_lamps.count(name) != 0) {
+    const bool bone = bones.count(own_name(name)) != 0;
+    if (!bone && nodes[i]->mNumMeshes == 0 && eyes_and_lamps.count(own_name(name)) != 0) {
       return false;
     }
     return !is_fbx_chain_helper(name) && (animated.count(name) != 0 || bone);
@@ -481,7 +664,7 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
   // Once the objects above node i are known.
   const auto container = [&](std::size_t i) {
     const std::string name = nodes[i]->mName.C_Str();
-    return candidate_below[i] && moving.count(name) == 0 && bones.count(name) == 0 &&
+    return candidate_below[i] && moving.count(name) == 0 && bones.count(own_name(name)) == 0 &&
            nodes[i]->mNumMeshes == 0 && !owns_mesh_below[i] && object_above(i) < 0;
   };
   // Poses for every object on every frame of the grid: a small file can declare many bones
@@ -554,7 +737,7 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
       if (object_of[i] < 0) {
         continue;
       }
-      const std::string node = quote_bytes(nodes[i]->mName.C_Str());
+      const std::string node = quote_bytes(own_name(nodes[i]->mName.C_Str()));
       // Checked here, not only on the keys: static transforms (an FBX node's matrix) and
       // their products may be out of range too.
       if (!world[i].allFinite()) {
@@ -675,7 +858,7 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
   const std::size_t count = out.objects.size();
   std::vector<char> bone(count, 0), bone_above(count, 0), bone_below(count, 0);
   for (std::size_t k = 0; k < count; ++k) {
-    bone[k] = bones.count(out.objects[k].name) != 0;
+    bone[k] = bones.count(own_name(out.objects[k].name)) != 0;
     if (const auto p = out.objects[k].parent) {
       bone_above[k] = bone[*p] || bone_above[*p];
     }
@@ -694,6 +877,9 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
     }
   }
   mark_props(out.objects);
+  for (Object& o : out.objects) {
+    o.name = own_name(o.name);
+  }
   return out;
 }
 

@@ -55,7 +55,8 @@ struct GltfTake {
 // An object's zone spans the bounding boxes of its meshes and of those on nodes below it
 // that are not animated (an animated empty carrying its mesh on a child node; skinned
 // meshes only on the object's own node). Throws InputError naming the file for anything
-// Assimp cannot read, a file without animation, keys of a name that several nodes have,
+// Assimp cannot read, a file without animation, keys of a name that several nodes have
+// (unless the glTF file's channels tell which node they target),
 // keys on no regular grid, a zero scale, a
 // non-uniform scale that changes over the frames, a mirror that comes or goes or an FBX
 // UnitScaleFactor that is not a positive number, and for a `clip` the file does not have.

@@ -4,7 +4,8 @@
 glTF and FBX are read by Assimp in a helper process, outside libFuzzer's reach. This writes a
 valid glTF of three nodes (an arm and its hand with a mesh, a ball; translation, rotation and
 scale keys in one base64 buffer), changes one to three things in it at random (a value set to
-a number or type it should not have, a key deleted, a list item repeated, bytes of the buffer
+a number or type it should not have, a key deleted, a list item repeated, a node's name given
+to another node, bytes of the buffer
 replaced, or floats of it: NaN and infinity among them), and runs `stillpoint detect` on it, plain and with
 `--references all --format json`. The contract, as the libFuzzer targets': exit 0, or exit 1
 with one line on stderr naming the file; exit 1 when only the buffer changed and a key became
@@ -108,7 +109,8 @@ def mutate(take, rng):
     json_changed = False
     for _ in range(rng.randint(1, 3)):
         if rng.random() < 1 / 3:
-            buffer = take["buffers"][0] if take.get("buffers") else None
+            buffers = take.get("buffers")
+            buffer = buffers[0] if isinstance(buffers, list) and buffers else None
             if not isinstance(buffer, dict) or not isinstance(buffer.get("uri"), str):
                 continue
             raw = bytearray(base64.b64decode(buffer["uri"].split(",", 1)[1]))
@@ -123,6 +125,13 @@ def mutate(take, rng):
                              base64.b64encode(bytes(raw)).decode())
             continue
         json_changed = True
+        nodes = take.get("nodes")
+        if isinstance(nodes, list) and len(nodes) > 1 and rng.random() < 0.15:
+            # Two nodes of one name (two rigs with the same bone names).
+            a, b = rng.sample(range(len(nodes)), 2)
+            if isinstance(nodes[a], dict) and isinstance(nodes[b], dict):
+                nodes[a]["name"] = nodes[b].get("name", "twin")
+                continue
         path = rng.choice(list(paths(take)))
         parent = parent_of(take, path)
         r = rng.random()

@@ -534,18 +534,28 @@ TEST(GltfReader, AMirroredNodeIsRigid) {
   }
 }
 
-// Two nodes of one name, one of them keyed: Assimp gives the keys to a name, so which node
-// moves cannot be told (two rigs with the same bone names), an error rather than a rig left
-// still. Nodes sharing a name that no animation keys are no matter.
-TEST(GltfReader, KeysOfANameTwoNodesHaveAreAnError) {
+// Nodes of one name (two rigs with the same bone names): Assimp gives an animation's keys to
+// a name, but the file's channels target nodes, so an animation targeting one node of the
+// name moves that one (the second Box here, not the first, whose child carries a mesh up at
+// z = 3). One animation targeting two nodes of a name cannot be told apart: an error, rather
+// than both moved alike. Nodes sharing a name that no animation keys are no matter.
+TEST(GltfReader, KeysOfANameSeveralNodesHaveGoToTheNodeTheyTarget) {
   const std::vector<std::vector<float>> path = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
-  const test::TempFile twins(
-      nodes_gltf(R"({"name":"Root","children":[1,2]},{"name":"Box","mesh":0},)"
-                 R"({"name":"Box","mesh":0})",
-                 {{2, "translation", path}}),
-      "twins.gltf");
+  const std::string twins =
+      R"({"name":"Root","children":[1,3]},{"name":"Box","children":[2]},)"
+      R"({"name":"Lid","mesh":0,"translation":[0,0,3]},{"name":"Box","mesh":0})";
+  const test::TempFile second(nodes_gltf(twins, {{3, "translation", path}}), "twins.gltf");
+  const GltfTake take = read_gltf(second.path(), 0);
+  ASSERT_EQ(take.objects.size(), 1u);
+  EXPECT_EQ(take.objects[0].name, "Box");
+  EXPECT_TRUE(take.objects[0].world[2].translation.isApprox(Eigen::Vector3d(2, 0, 0)));
+  for (const Eigen::Vector3d& z : take.objects[0].zone) {
+    EXPECT_LE(z.z(), 1.0 + 1e-9) << z.transpose();  // its own mesh, not the first Box's lid
+  }
+  const test::TempFile both(nodes_gltf(twins, {{1, "translation", path}, {3, "translation", path}}),
+                            "both_twins.gltf");
   try {
-    read_gltf(twins.path(), 0);
+    read_gltf(both.path(), 0);
     ADD_FAILURE() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("2 nodes are named 'Box' and animation"),
@@ -557,9 +567,9 @@ TEST(GltfReader, KeysOfANameTwoNodesHaveAreAnError) {
                  R"({"name":"Box","mesh":0},{"name":"Box","mesh":0})",
                  {{1, "translation", path}}),
       "still_twins.gltf");
-  const GltfTake take = read_gltf(still_twins.path(), 0);
-  ASSERT_EQ(take.objects.size(), 1u);
-  EXPECT_EQ(take.objects[0].name, "Ball");
+  const GltfTake still = read_gltf(still_twins.path(), 0);
+  ASSERT_EQ(still.objects.size(), 1u);
+  EXPECT_EQ(still.objects[0].name, "Ball");
 }
 
 // A scene's camera and light are no objects, however they are keyed: only the box is a prop.
