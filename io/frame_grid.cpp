@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <optional>
 
 namespace stillpoint {
 namespace {
@@ -13,25 +12,11 @@ struct KeyTime {
   std::size_t keys;  // how many keys give it
 };
 
-// The grid through `distinct` (sorted), as frame_grid describes it, of frames_after_first + 1
-// frames when given, else of the span over the smallest spacing, rounded.
-std::vector<double> grid_through(const std::vector<double>& distinct,
-                                 std::optional<std::size_t> frames_after_first = std::nullopt) {
-  if (distinct.size() < 2) {
-    return {};
-  }
-  double dt = INFINITY;
-  for (std::size_t k = 1; k < distinct.size(); ++k) {
-    dt = std::min(dt, distinct[k] - distinct[k - 1]);
-  }
+// The grid of `last` + 1 frames from the first of `distinct` (sorted) to its last, on which
+// each of them lies to 1 % of the spacing, at its own time; empty when one does not.
+std::vector<double> grid_of(const std::vector<double>& distinct, std::size_t last) {
   const double first = distinct.front();
-  const double span = (distinct.back() - first) / dt;
-  if (!(span <= std::max(64.0 * static_cast<double>(distinct.size()), 100000.0))) {
-    return {};
-  }
-  const auto last =
-      frames_after_first ? *frames_after_first : static_cast<std::size_t>(std::llround(span));
-  dt = (distinct.back() - first) / static_cast<double>(last);  // the grid, fitted end to end
+  const double dt = (distinct.back() - first) / static_cast<double>(last);
   std::vector<double> grid(last + 1);
   for (std::size_t k = 0; k <= last; ++k) {
     grid[k] = first + static_cast<double>(k) * dt;
@@ -42,6 +27,36 @@ std::vector<double> grid_through(const std::vector<double>& distinct,
       return {};
     }
     grid[k] = t;
+  }
+  return grid;
+}
+
+// The grid through `distinct` (sorted), as frame_grid describes it: its frames counted as
+// the span over the smallest spacing or, when float32 rounding of thousands of times
+// (1.2e-7 of the time: 4e-6 s at 33 s, 5e-4 of a 120 fps frame) shortens that spacing so
+// that the span miscounts them by one, gap by gap.
+std::vector<double> grid_through(const std::vector<double>& distinct) {
+  if (distinct.size() < 2) {
+    return {};
+  }
+  double dt = INFINITY;
+  for (std::size_t k = 1; k < distinct.size(); ++k) {
+    dt = std::min(dt, distinct[k] - distinct[k - 1]);
+  }
+  const double most = std::max(64.0 * static_cast<double>(distinct.size()), 100000.0);
+  const double span = (distinct.back() - distinct.front()) / dt;
+  if (!(span <= most)) {
+    return {};
+  }
+  std::vector<double> grid = grid_of(distinct, static_cast<std::size_t>(std::llround(span)));
+  if (grid.empty()) {
+    double frames = 0.0;
+    for (std::size_t k = 1; k < distinct.size(); ++k) {
+      frames += std::round((distinct[k] - distinct[k - 1]) / dt);
+    }
+    if (frames >= 1.0 && frames <= most) {
+      grid = grid_of(distinct, static_cast<std::size_t>(frames));
+    }
   }
   return grid;
 }
@@ -89,25 +104,7 @@ std::vector<double> frame_grid(std::vector<double> key_times) {
     }
     run = k;
   }
-  std::vector<double> grid = grid_through(distinct);
-  if (grid.empty() && distinct.size() >= 2) {
-    // Over thousands of frames the smallest spacing, shortened by the rounding of float32
-    // times (1.2e-7 of the time: 4e-6 s at 33 s, 5e-4 of a 120 fps frame), can miscount
-    // the frames by one: count them gap by gap instead.
-    double dt = INFINITY;
-    for (std::size_t k = 1; k < distinct.size(); ++k) {
-      dt = std::min(dt, distinct[k] - distinct[k - 1]);
-    }
-    double frames = 0.0;
-    for (std::size_t k = 1; k < distinct.size(); ++k) {
-      frames += std::round((distinct[k] - distinct[k - 1]) / dt);
-    }
-    if (frames >= 1.0 &&
-        frames <= std::max(64.0 * static_cast<double>(distinct.size()), 100000.0)) {
-      grid = grid_through(distinct, static_cast<std::size_t>(frames));
-    }
-  }
-  return grid;
+  return grid_through(distinct);
 }
 
 }  // namespace stillpoint

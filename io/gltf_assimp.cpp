@@ -286,6 +286,15 @@ std::string gltf_json(const std::string& bytes) {
   return bytes.substr(20, std::min<std::size_t>(u32(12), bytes.size() - 20));
 }
 
+// How many nodes have each name.
+std::map<std::string, std::size_t> name_counts(const std::vector<aiNode*>& nodes) {
+  std::map<std::string, std::size_t> named;
+  for (const aiNode* n : nodes) {
+    ++named[n->mName.C_Str()];
+  }
+  return named;
+}
+
 // Node names that several nodes share, keyed by an animation (two rigs with the same bone
 // names): Assimp hands a glTF animation's keys on by node name, though the file's channels
 // target nodes by index (glTF 2.0, "animations"). From the file's own JSON, a channel of a
@@ -293,24 +302,14 @@ std::string gltf_json(const std::string& bytes) {
 // gets a name of its own ("WRIST" + '\x1f' + its index in the file) and so does the channel.
 // Returns the names given, each with the node's own; empty when nothing was renamed: an FBX
 // file, no shared name keyed, or a file whose nodes, scenes or animations do not match
-// Assimp's (the shared names are then refused where channels are read).
-std::map<std::string, std::string> give_keyed_nodes_names_of_their_own(aiScene& scene,
-                                                                       const std::string& path,
-                                                                       bool fbx) {
-  std::vector<aiNode*> ai_nodes;  // depth-first, children in order
-  std::vector<aiNode*> stack{scene.mRootNode};
-  while (!stack.empty() && ai_nodes.size() <= 100000) {
-    aiNode* n = stack.back();
-    stack.pop_back();
-    ai_nodes.push_back(n);
-    for (unsigned c = n->mNumChildren; c-- > 0;) {
-      stack.push_back(n->mChildren[c]);
-    }
+// Assimp's (the shared names are then refused where channels are read). `ai_nodes`: the
+// scene's nodes depth-first, children in order.
+std::map<std::string, std::string> give_keyed_nodes_names_of_their_own(
+    aiScene& scene, const std::vector<aiNode*>& ai_nodes, const std::string& path, bool fbx) {
+  if (fbx || ai_nodes.size() > 100000) {
+    return {};
   }
-  std::map<std::string, std::size_t> named;
-  for (const aiNode* n : ai_nodes) {
-    ++named[n->mName.C_Str()];
-  }
+  const std::map<std::string, std::size_t> named = name_counts(ai_nodes);
   const auto shared = [&](const std::string& name) {
     const auto it = named.find(name);
     return it != named.end() && it->second > 1;
@@ -321,7 +320,7 @@ std::map<std::string, std::string> give_keyed_nodes_names_of_their_own(aiScene& 
       keyed_shared = keyed_shared || shared(scene.mAnimations[a]->mChannels[c]->mNodeName.C_Str());
     }
   }
-  if (fbx || !keyed_shared || ai_nodes.size() > 100000) {
+  if (!keyed_shared) {
     return {};
   }
   const nlohmann::json j =
@@ -451,9 +450,22 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
   if (scene->mNumAnimations == 0) {
     throw InputError(path, 0, "no animation, expected an animated " + format + " take");
   }
+  std::vector<aiNode*> nodes;    // depth-first, children in order
+  std::vector<int> node_parent;  // index into nodes, -1 for the root
+  // At most one node beyond the limit (refused once the keys are checked).
+  std::vector<std::pair<aiNode*, int>> stack{{owned->mRootNode, -1}};
+  while (!stack.empty() && nodes.size() <= 100000) {
+    const auto [n, p] = stack.back();
+    stack.pop_back();
+    nodes.push_back(n);
+    node_parent.push_back(p);
+    for (unsigned c = n->mNumChildren; c-- > 0;) {
+      stack.emplace_back(n->mChildren[c], static_cast<int>(nodes.size() - 1));
+    }
+  }
   // A node's name as the file gives it (objects, bones, cameras and lights by it).
   const std::map<std::string, std::string> own_names =
-      give_keyed_nodes_names_of_their_own(*owned, path, fbx);
+      give_keyed_nodes_names_of_their_own(*owned, nodes, path, fbx);
   const auto own_name = [&](const std::string& name) -> const std::string& {
     const auto it = own_names.find(name);
     return it == own_names.end() ? name : it->second;
@@ -554,35 +566,15 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
       bones.insert(scene->mMeshes[m]->mBones[b]->mName.C_Str());
     }
   }
-  struct Item {
-    const aiNode* node;
-    int parent_object;  // index into out.objects, -1 for none
-    std::size_t parent_item;
-  };
-  std::vector<const aiNode*> nodes;  // depth-first
-  std::vector<int> node_parent;      // index into nodes, -1 for the root
-  std::vector<std::pair<const aiNode*, int>> stack{{scene->mRootNode, -1}};
-  while (!stack.empty()) {
-    const auto [n, p] = stack.back();
-    stack.pop_back();
-    nodes.push_back(n);
-    node_parent.push_back(p);
-    if (nodes.size() > 100000) {
-      throw InputError(path, 0, "more than 100000 nodes");
-    }
-    for (unsigned c = n->mNumChildren; c-- > 0;) {
-      stack.emplace_back(n->mChildren[c], static_cast<int>(nodes.size() - 1));
-    }
+  if (nodes.size() > 100000) {
+    throw InputError(path, 0, "more than 100000 nodes");
   }
   // Assimp ties an animation's keys to the node of their name: when several nodes still have
   // it (an FBX file's rigs with the same bone names; give_keyed_nodes_names_of_their_own
   // tells a glTF file's apart), which one moves cannot be told, and reading the keys would
   // move them all alike without a word.
   {
-    std::map<std::string, std::size_t> named;
-    for (const aiNode* n : nodes) {
-      ++named[n->mName.C_Str()];
-    }
+    const std::map<std::string, std::size_t> named = name_counts(nodes);
     for (const auto& [name, channel] : channels) {
       const auto it = named.find(name);
       if (it != named.end() && it->second > 1) {

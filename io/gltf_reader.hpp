@@ -46,20 +46,18 @@ struct GltfTake {
 // 1-based number in the file when no animation has that name) when given, otherwise the one
 // moving the most nodes, the first of those. Every animation is listed in `clips`.
 // Objects are the nodes that are animated or are bones of a skin, but for cameras and lights
-// (without a mesh) and containers (a node
-// keyed without ever moving, with no mesh, no bone, no object above it and objects below it:
-// an armature node); an object's parent is its nearest object ancestor. In a file with skins,
-// every object with no bone above or below it is a prop (prop_from_file); otherwise props are
-// marked by mark_props (kernel/take.hpp): a root object without child objects, or every part
-// of a small hierarchy beside a skeleton.
-// An object's zone spans the bounding boxes of its meshes and of those on nodes below it
-// that are not animated (an animated empty carrying its mesh on a child node; skinned
-// meshes only on the object's own node). Throws InputError naming the file for anything
-// Assimp cannot read, a file without animation, keys of a name that several nodes have
-// (unless the glTF file's channels tell which node they target),
-// keys on no regular grid, a zero scale, a
-// non-uniform scale that changes over the frames, a mirror that comes or goes or an FBX
-// UnitScaleFactor that is not a positive number, and for a `clip` the file does not have.
+// (without a mesh) and containers (a node keyed without ever moving, with no mesh, no bone,
+// no object above it and objects below it: an armature node); an object's parent is its nearest
+// object ancestor. In a file with skins, every object with no bone above or below it is a prop
+// (prop_from_file); otherwise props are marked by mark_props (kernel/take.hpp): a root object
+// without child objects, or every part of a small hierarchy beside a skeleton. An object's zone
+// spans the bounding boxes of its meshes and of those on nodes below it that are not animated (an
+// animated empty carrying its mesh on a child node; skinned meshes only on the object's own node).
+// Throws InputError naming the file for anything Assimp cannot read, a file without animation, keys
+// of a name that several nodes have (unless the glTF file's channels tell which node they target),
+// keys on no regular grid, a zero scale, a non-uniform scale that changes over the frames, a mirror
+// that comes or goes or an FBX UnitScaleFactor that is not a positive number, and for a `clip` the
+// file does not have.
 GltfTake read_gltf(const std::string& path, std::size_t file_index, const std::string& clip = {});
 
 // "FBX" for a path ending in .fbx (any case), else "glTF": the format named in messages.
