@@ -20,6 +20,16 @@
 namespace stillpoint {
 namespace {
 
+// The message of the InputError that read_gltf throws on `path`; "no error" when it reads it.
+std::string read_error(const std::string& path) {
+  try {
+    read_gltf(path, 0);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 std::string base64(const std::vector<float>& values) {
   static constexpr char kDigits[] =
       "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -195,12 +205,8 @@ TEST(GltfReader, SkippedKeysAreFramesOfTheKeysGrid) {
 
 TEST(GltfReader, KeysOffAnyFrameGridAreAnError) {
   const test::TempFile f(box_gltf({0.0f, 0.1f, 0.25f}, {0, 1, 2}), "box.gltf");
-  try {
-    read_gltf(f.path(), 0);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("no regular grid"), std::string::npos) << e.what();
-  }
+  const std::string error = read_error(f.path());
+  EXPECT_NE(error.find("no regular grid"), std::string::npos) << error;
 }
 
 // Three keys, 1 ms and then 100 s apart, make a grid of 100 001 frames; thirty nodes on it
@@ -209,14 +215,8 @@ TEST(GltfReader, PosesAreBoundedByWhatTheKeysDescribe) {
   const test::TempFile few(box_gltf({0.0f, 0.001f, 100.0f}, {0, 1, 2}, 2), "few.gltf");
   EXPECT_EQ(read_gltf(few.path(), 0).frames, 100001u);  // 200 002 poses: within the bound
   const test::TempFile many(box_gltf({0.0f, 0.001f, 100.0f}, {0, 1, 2}, 30), "many.gltf");
-  try {
-    read_gltf(many.path(), 0);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("more than 20 objects over 100001 frames"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string error = read_error(many.path());
+  EXPECT_NE(error.find("more than 20 objects over 100001 frames"), std::string::npos) << error;
 }
 
 // A NaN or an infinity in a binary buffer is no JSON error: Assimp hands it on as read.
@@ -243,28 +243,20 @@ TEST(GltfReader, KeysThatAreNoPoseAreAnError) {
     const float good = c.path == std::string("translation") ? 0.5f : 1.0f;
     const test::TempFile f(keyed_gltf(1, {{"", {0}, times, {good, good, c.bad, good}, c.path}}),
                            "box.gltf");
-    try {
-      read_gltf(f.path(), 0);
-      ADD_FAILURE() << c.path << " " << c.bad << ": expected an InputError";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(std::string("node 'Box'")), std::string::npos)
-          << e.what();
-      EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();
-    }
+    const std::string error = read_error(f.path());
+    EXPECT_NE(error.find("node 'Box'"), std::string::npos)
+        << c.path << " " << c.bad << ": " << error;
+    EXPECT_NE(error.find(c.expected), std::string::npos) << error;
   }
   // Keys out of time order (glTF asks for increasing times; sampling searches them by time).
   const test::TempFile back(
       keyed_gltf(1, {{"", {0}, {0.0f, 2.0f / 30, 1.0f / 30, 3.0f / 30}, {0, 1, 2, 3}}}),
       "box.gltf");
-  try {
-    read_gltf(back.path(), 0);
-    ADD_FAILURE() << "keys out of order: expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("node 'Box': translation key 3 of 4 comes before the "
-                                         "key before it, expected keys in time order"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string error = read_error(back.path());
+  EXPECT_NE(error.find("node 'Box': translation key 3 of 4 comes before the "
+                       "key before it, expected keys in time order"),
+            std::string::npos)
+      << error;
   // Rotations need not be unit: they are normalised (Blender writes them within rounding).
   const test::TempFile half(keyed_gltf(1, {{"", {0}, times, {1.0f, 0.5f, 2.0f, 1.0f}, "rotation"}}),
                             "box.gltf");
@@ -275,13 +267,8 @@ TEST(GltfReader, KeysThatAreNoPoseAreAnError) {
 
 TEST(GltfReader, OneKeyIsNotAnAnimation) {
   const test::TempFile f(box_gltf({0.5f}, {1}), "box.gltf");
-  try {
-    read_gltf(f.path(), 0);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("fewer than two key times"), std::string::npos)
-        << e.what();
-  }
+  const std::string error = read_error(f.path());
+  EXPECT_NE(error.find("fewer than two key times"), std::string::npos) << error;
 }
 
 // A skinned body of six bones (Hips, Spine, Chest, Neck, Head under Hips, Leg under Hips),
@@ -476,14 +463,8 @@ TEST(GltfReader, ANodeStretchedTheSameOnEveryFrameIsRigid) {
                  {{1, "rotation", turns_about_z()}}),
       "sheared_lid.gltf");
   for (const test::TempFile* f : {&growing, &sheared}) {
-    try {
-      read_gltf(f->path(), 0);
-      ADD_FAILURE() << f->path() << ": expected an InputError";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("changes its non-uniform scale on frame"),
-                std::string::npos)
-          << e.what();
-    }
+    const std::string error = read_error(f->path());
+    EXPECT_NE(error.find("changes its non-uniform scale on frame"), std::string::npos) << error;
   }
 }
 
@@ -522,16 +503,11 @@ TEST(GltfReader, AMirroredNodeIsRigid) {
   const test::TempFile flipping(
       nodes_gltf(R"({"name":"Box","mesh":0})", {{0, "scale", {{1, 1, 1}, {1, 1, 1}, {-1, 1, 1}}}}),
       "flipping_box.gltf");
-  try {
-    read_gltf(flipping.path(), 0);
-    ADD_FAILURE() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(
-        std::string(e.what()).find(
-            "node 'Box' becomes mirrored (a negative scale) on frame 2, expected rigid nodes"),
-        std::string::npos)
-        << e.what();
-  }
+  const std::string error = read_error(flipping.path());
+  EXPECT_NE(
+      error.find("node 'Box' becomes mirrored (a negative scale) on frame 2, expected rigid nodes"),
+      std::string::npos)
+      << error;
 }
 
 // Nodes of one name (two rigs with the same bone names): Assimp gives an animation's keys to
@@ -554,14 +530,8 @@ TEST(GltfReader, KeysOfANameSeveralNodesHaveGoToTheNodeTheyTarget) {
   }
   const test::TempFile both(nodes_gltf(twins, {{1, "translation", path}, {3, "translation", path}}),
                             "both_twins.gltf");
-  try {
-    read_gltf(both.path(), 0);
-    ADD_FAILURE() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("2 nodes are named 'Box' and animation"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string error = read_error(both.path());
+  EXPECT_NE(error.find("2 nodes are named 'Box' and animation"), std::string::npos) << error;
   const test::TempFile still_twins(
       nodes_gltf(R"({"name":"Root","children":[1,2,3]},{"name":"Ball","mesh":0},)"
                  R"({"name":"Box","mesh":0},{"name":"Box","mesh":0})",

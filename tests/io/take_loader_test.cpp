@@ -134,15 +134,22 @@ TEST(TakeLoader, AnArticulatedObjectInItsOwnFileIsAPropBesideTheHands) {
   EXPECT_EQ(take.objects[6].parent, 5u);
 }
 
-// A C3D file's event times count from the capture's frame 1; the file's own frames are
-// numbered from its first frame (63 here): 0.66 s at 100 Hz is file frame 67, take frame 4.
-TEST(TakeLoader, C3dEventsLandOnTheTakesFrames) {
+// Ten frames of one heel marker moving along x, the file's frames numbered from
+// `first_frame`: a trial to label events on.
+test::C3dSpec heel_trial(int first_frame) {
   test::C3dSpec spec;
   spec.labels = {"LHEE"};
   for (int f = 0; f < 10; ++f) {
     spec.frames.push_back({static_cast<double>(f), 0, 0});
   }
-  spec.first_frame = 63;
+  spec.first_frame = first_frame;
+  return spec;
+}
+
+// A C3D file's event times count from the capture's frame 1; the file's own frames are
+// numbered from its first frame (63 here): 0.66 s at 100 Hz is file frame 67, take frame 4.
+TEST(TakeLoader, C3dEventsLandOnTheTakesFrames) {
+  test::C3dSpec spec = heel_trial(63);
   spec.event_contexts = {"Left", "Right", "Left"};
   spec.event_labels = {"Foot Strike", "Foot Off", "Foot Off"};
   spec.event_times = {0.0, 0.66, 0.0, 0.62, 0.0, 0.80};
@@ -159,13 +166,8 @@ TEST(TakeLoader, C3dEventsLandOnTheTakesFrames) {
 // A C3D file whose rate is 0 (unknown) is read with --fps, its events timed by that rate:
 // 0.33 s at 50 fps is capture frame 18, take frame 4 from the file's first frame 14.
 TEST(TakeLoader, C3dOfUnknownRateIsTimedByTheGivenRate) {
-  test::C3dSpec spec;
-  spec.labels = {"LHEE"};
-  for (int f = 0; f < 10; ++f) {
-    spec.frames.push_back({static_cast<double>(f), 0, 0});
-  }
+  test::C3dSpec spec = heel_trial(14);
   spec.rate = 0.0;
-  spec.first_frame = 14;
   spec.event_contexts = {"Left"};
   spec.event_labels = {"Foot Strike"};
   spec.event_times = {0.0, 0.33};
