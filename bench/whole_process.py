@@ -4,7 +4,9 @@
 Makes the benchmark takes from the bundled CMU take (a 500-frame walk: frames 250-749; a
 2752-frame take: its motion repeated), then runs each command RUNS times (the long ones a
 third as often) and prints the minimum and the median wall time, with the Python/numpy
-baseline and Python's own start when numpy is installed.
+baseline and Python's own start when numpy is installed. Last, the ratio the 20x goal of
+docs/benchmarks.md is about, from runs of the baseline and of `detect` on the 2752 frames that
+alternate, so that both see the same minutes of a shared machine.
 Usage: bench/whole_process.py [BUILD_DIR] [RUNS]   (defaults: build, 30)
 Standard library only; run it on an otherwise idle machine.
 """
@@ -71,13 +73,14 @@ def main():
         ("2752 frames: detect --threads 1", [exe, "detect", "--threads", "1", long]),
         ("2752 frames: detect --references all", [exe, "detect", "--references", "all", long]),
     ]
+    baseline = [sys.executable, os.path.join(ROOT, "bench", "numpy_baseline.py"), long,
+                str(CMU_METRES_PER_UNIT)]
     try:
         import numpy  # noqa: F401
         rows.append(("Python start and import numpy", [sys.executable, "-c", "import numpy"]))
-        rows.append(("2752 frames: numpy baseline",
-                     [sys.executable, os.path.join(ROOT, "bench", "numpy_baseline.py"), long,
-                      str(CMU_METRES_PER_UNIT)]))
+        rows.append(("2752 frames: numpy baseline", baseline))
     except ImportError:
+        baseline = None
         print("(python3-numpy not installed: no baseline)")
     print("| what | min (ms) | median (ms) |")
     print("|---|---|---|")
@@ -85,6 +88,15 @@ def main():
         n = runs if "all" not in name and "numpy" not in name else max(3, runs // 3)
         lo, med = timed(cmd, n, *env)
         print("| %s | %.1f | %.1f |" % (name, lo, med))
+    if baseline:
+        ours, theirs = [], []
+        for _ in range(max(3, runs // 3)):
+            ours.append(timed([exe, "detect", long], 1)[0])
+            theirs.append(timed(baseline, 1)[0])
+        print("\nalternating runs, 2752 frames: detect %.1f ms, the baseline %.1f ms (minimum): "
+              "%.1fx; medians %.1f and %.1f ms: %.1fx" %
+              (min(ours), min(theirs), min(theirs) / min(ours), statistics.median(ours),
+               statistics.median(theirs), statistics.median(theirs) / statistics.median(ours)))
 
 
 if __name__ == "__main__":
