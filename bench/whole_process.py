@@ -72,6 +72,8 @@ def main():
         ("2752 frames: detect", [exe, "detect", long]),
         ("2752 frames: detect --threads 1", [exe, "detect", "--threads", "1", long]),
         ("2752 frames: detect --references all", [exe, "detect", "--references", "all", long]),
+        ("2752 frames: detect --objects feet (the baseline's joints)",
+         [exe, "detect", "--objects", "feet", long]),
     ]
     baseline = [sys.executable, os.path.join(ROOT, "bench", "numpy_baseline.py"), long,
                 str(CMU_METRES_PER_UNIT)]

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/detection_counts.hpp"
+#include "cli/detection_options.hpp"
 #include "cli/run.hpp"
 #include "io/clip_listing.hpp"
 #include "io/detection_writer.hpp"
@@ -134,8 +135,9 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err, bool 
         load.threads = per_take;
         const Take take = load_take(takes[i], load);
         clips = take.clips;
-        const Detection d = detect_constraints(take, o.settings, per_take);
-        write_detection_json(line, take, o.settings, d.constraints, detection_counts(d));
+        const DetectionSettings settings = settings_for_take(o.settings, take);
+        const Detection d = detect_constraints(take, settings, per_take);
+        write_detection_json(line, take, settings, d.constraints, detection_counts(d));
         r.found = d.constraints.size();
       } catch (const std::exception& e) {
         // One bad take never loses the others: it becomes an error line, naming the take's

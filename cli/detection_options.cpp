@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <charconv>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
+
+#include "io/report_summary.hpp"
 
 namespace stillpoint {
 namespace {
@@ -38,7 +41,9 @@ void add_list_option(CLI::App& cmd, const std::string& name, std::vector<std::st
 void add_detection_options(CLI::App& cmd, DetectionOptions& o) {
   add_list_option(cmd, "--references", o.references,
                   "comma-separated: world, object names, or all (default: world and every prop)");
-  add_list_option(cmd, "--objects", o.objects, "comma-separated object names (default: all)");
+  add_list_option(cmd, "--objects", o.objects,
+                  "comma-separated object names, or feet: the take's foot segments and markers, "
+                  "in any rig (default: all)");
   cmd.add_option("--speed-tolerance", o.settings.speed_tolerance,
                  "per-step tolerance, m/s (default 0.25)");
   cmd.add_flag("--no-noise-adaptation", o.fixed_step,
@@ -91,6 +96,42 @@ bool finish_detection_options(DetectionOptions& o, std::ostream& err) {
     return false;
   }
   return true;
+}
+
+DetectionSettings settings_for_take(const DetectionSettings& settings, const Take& take) {
+  if (std::find(settings.objects.begin(), settings.objects.end(), kFeetKeyword) ==
+      settings.objects.end()) {
+    return settings;
+  }
+  std::vector<char> foot(take.objects.size(), 0);
+  for (const FootSummary& f : feet_of(take)) {
+    for (const std::size_t i : f.parts) {
+      foot[i] = 1;
+    }
+  }
+  if (std::find(foot.begin(), foot.end(), 1) == foot.end()) {
+    throw std::invalid_argument(
+        "--objects feet: the take has no foot (no segment named with foot or ankle, no heel "
+        "or toe markers such as LHEE and LTOE)");
+  }
+  DetectionSettings out = settings;
+  out.objects.clear();
+  for (const std::string& name : settings.objects) {
+    if (name != kFeetKeyword) {
+      const std::optional<std::size_t> i = find_object(take, name);
+      if (!i) {
+        out.objects.push_back(name);  // select_pairs names it as unknown
+        continue;
+      }
+      foot[*i] = 1;
+    }
+  }
+  for (std::size_t i = 0; i < take.objects.size(); ++i) {
+    if (foot[i]) {
+      out.objects.push_back(take.objects[i].name);
+    }
+  }
+  return out;
 }
 
 }  // namespace stillpoint

@@ -143,10 +143,11 @@ int run_info(const TakeArgs& args, std::ostream& out) {
   return kExitOk;
 }
 
-int run_detect(const TakeArgs& args, const DetectionSettings& settings, std::ostream& out) {
+int run_detect(const TakeArgs& args, const DetectionSettings& given, std::ostream& out) {
   // The detection's threads start while the files are read (kernel/worker_pool.hpp).
   start_workers(thread_count(args.threads) - 1);
   const Take take = load_take(args.files, load_options(args));
+  const DetectionSettings settings = settings_for_take(given, take);
   const Detection d = detect_constraints(take, settings, args.threads);
   stop_workers();  // the last parallel loop is done: the workers leave while the reports are
                    // written
@@ -268,7 +269,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
         "  stillpoint detect --references world,Ball --objects RightHand,Ball dance.bvh\n"
         "  stillpoint detect --references all --drift-tolerance 0.01 take.bvh\n"
         "  stillpoint detect --references world --format csv trial.c3d\n"
-        "  stillpoint detect --format contacts -o contacts.csv walk.bvh\n"
+        "  stillpoint detect --objects feet --format contacts -o contacts.csv walk.bvh\n"
         "  stillpoint detect --format events trial.c3d");
   }
 
@@ -333,6 +334,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
         "{\"file\": ..., \"error\": ...}; the others are kept, and the exit code is 1.\n"
         "Examples:\n"
         "  stillpoint batch mocap/ -o results.jsonl --jobs 8\n"
+        "  stillpoint batch --objects feet mocap/ -o feet.jsonl\n"
         "  stillpoint batch mocap/ -o part$SLURM_ARRAY_TASK_ID.jsonl \\\n"
         "      --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT\n");
   }

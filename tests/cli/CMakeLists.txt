@@ -101,6 +101,11 @@ cli_test(detect_json 0 ARGS detect --format json ${take}
          OUT "^\\{\"schema\":\"stillpoint/1\",\"take\":\\{\"files\".*\"constraints\":\\[\\{\"object\":\"[A-Za-z]+\",\"reference\":\"world\",\"kind\":\"(rigid|line|point)\",\"start\":[0-9]+,\"end\":[0-9]+")
 cli_test(detect_unknown_object 2 ARGS detect --objects NoSuchBone ${take}
          ERR "unknown object 'NoSuchBone' in --objects")
+cli_test(detect_objects_feet 0 ARGS detect --objects feet ${take}
+         OUT "objects 4\n.*LeftToe against world.*summary   [0-9]+ constraints: .* 4 pairs")
+cli_test(detect_objects_feet_of_a_take_without_feet 2 ARGS detect --objects feet @INPUT@
+         INPUT "${header}Frames: 2\nFrame Time: 0.01\n0 0 0\n1 0 0\n"
+         ERR "^stillpoint: error: --objects feet: the take has no foot \\(no segment named with foot or ankle")
 cli_test(detect_bad_tolerance 2 ARGS detect --drift-tolerance -1 ${take}
          ERR "drift tolerance must be a positive number of metres")
 cli_test(detect_bad_zone 2 ARGS detect --zone LeftFoot ${take} ERR "expected NAME=RADIUS")

@@ -259,6 +259,32 @@ TEST(Batch, KeepsEveryGoodTakeAndNamesTheBrokenOne) {
   EXPECT_NE(out.find("a_good.bvh: unknown object 'Box'"), std::string::npos) << out;
 }
 
+// `--objects feet` over takes of different rigs: each take's own feet.
+TEST(Batch, ObjectsFeetAreEachRigsOwn) {
+  const test::TempFile cmu_text("", "unused");
+  const std::string dir = std::filesystem::path(cmu_text.path()).parent_path().string();
+  std::filesystem::copy_file(test::bundled_take(), dir + "/a_cmu.bvh");
+  test::C3dSpec markers;
+  markers.labels = {"LHEE", "LTOE", "RHEE", "RTOE", "LASI", "RASI", "C7"};
+  for (int f = 0; f < 60; ++f) {
+    const double x = 10.0 * f;  // the right foot and the pelvis move, the left foot stays
+    markers.frames.push_back({0, 0, 50, 150, 0, 30, x, 300, 50, x + 150, 300, 30, x, 0, 950, x,
+                              300, 950, x, 150, 1400});
+  }
+  std::ofstream(dir + "/b_markers.c3d", std::ios::binary) << test::c3d_file(markers);
+  std::string out, err;
+  ASSERT_EQ(run_cli({"batch", dir, "--objects", "feet"}, &out, &err), kExitOk) << err;
+  const std::vector<nlohmann::json> rows = json_lines(out);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0]["parameters"]["objects"],
+            nlohmann::json({"LeftAnkle", "LeftToe", "RightAnkle", "RightToe"}));
+  EXPECT_EQ(rows[1]["parameters"]["objects"], nlohmann::json({"LHEE", "LTOE", "RHEE", "RTOE"}));
+  // The still left foot is one footprint over the whole take; the right one has none.
+  ASSERT_EQ(rows[1]["summary"]["feet"].size(), 2u) << rows[1]["summary"];
+  EXPECT_EQ(rows[1]["summary"]["feet"][0]["prints"], nlohmann::json::parse("[[0, 59]]"));
+  EXPECT_EQ(rows[1]["summary"]["feet"][1]["footprints"], 0);
+}
+
 // With --every-clip, a file of clips gives a line per take it holds: Blender's export of
 // every action reads clips 2 and 3 by default, and clip 1 (with clip 3, of another node)
 // is the other take; a file of one clip, or of clips of different nodes, stays one line.

@@ -246,6 +246,53 @@ TEST(Cli, TextReportFitsIn100Columns) {
   EXPECT_NE(r.out.find("summary "), std::string::npos);
 }
 
+// `--objects feet` is the rig's foot segments, as the footprints find them, in take order:
+// the same constraints as those names given; and their constraints against the world are those of a
+// run over every segment.
+TEST(Cli, ObjectsFeetAreTheFootSegmentsOfTheRig) {
+  const Result feet =
+      run_cli({"detect", "--format", "json", "--objects", "feet", test::bundled_take()});
+  ASSERT_EQ(feet.code, 0) << feet.err;
+  const Result named = run_cli({"detect", "--format", "json", "--objects",
+                                "RightToe,LeftAnkle,RightAnkle,LeftToe", test::bundled_take()});
+  ASSERT_EQ(named.code, 0) << named.err;
+  const auto j = nlohmann::json::parse(feet.out);
+  EXPECT_EQ(j["parameters"]["objects"],
+            nlohmann::json({"LeftAnkle", "LeftToe", "RightAnkle", "RightToe"}));
+  EXPECT_EQ(j["summary"]["pairs"], 4);
+  EXPECT_EQ(nlohmann::json::parse(named.out)["constraints"], j["constraints"]);
+
+  const Result every = run_cli({"detect", "--format", "json", test::bundled_take()});
+  ASSERT_EQ(every.code, 0) << every.err;
+  const auto all = nlohmann::json::parse(every.out);
+  nlohmann::json of_feet = nlohmann::json::array();
+  for (const auto& c : all["constraints"]) {
+    const std::string o = c["object"];
+    if (c["reference"] == "world" && (o.find("Ankle") != std::string::npos ||
+                                      o.find("Toe") != std::string::npos)) {
+      of_feet.push_back(c);
+    }
+  }
+  ASSERT_FALSE(of_feet.empty());
+  EXPECT_EQ(of_feet, j["constraints"]);
+  EXPECT_EQ(all["summary"]["feet"], j["summary"]["feet"]);
+
+  // With other names: the feet and them, in take order.
+  const Result more =
+      run_cli({"detect", "--format", "json", "--objects", "feet,Head", test::bundled_take()});
+  ASSERT_EQ(more.code, 0) << more.err;
+  EXPECT_EQ(nlohmann::json::parse(more.out)["parameters"]["objects"],
+            nlohmann::json({"LeftAnkle", "LeftToe", "RightAnkle", "RightToe", "Head"}));
+
+  // A take without feet: one line, a usage error as an unknown name is.
+  const test::TempFile arm(test::small_bvh("Shoulder"), "arm.bvh");
+  const Result none = run_cli({"detect", "--objects", "feet", arm.path()});
+  EXPECT_EQ(none.code, kExitUsage);
+  EXPECT_EQ(none.err,
+            "stillpoint: error: --objects feet: the take has no foot (no segment named with foot "
+            "or ankle, no heel or toe markers such as LHEE and LTOE)\n");
+}
+
 TEST(Cli, OutputFile) {
   const test::TempFile placeholder("", "unused");
   const std::string out_path = placeholder.path() + ".json";
