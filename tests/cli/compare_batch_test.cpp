@@ -268,8 +268,8 @@ TEST(Batch, ObjectsFeetAreEachRigsOwn) {
   markers.labels = {"LHEE", "LTOE", "RHEE", "RTOE", "LASI", "RASI", "C7"};
   for (int f = 0; f < 60; ++f) {
     const double x = 10.0 * f;  // the right foot and the pelvis move, the left foot stays
-    markers.frames.push_back({0, 0, 50, 150, 0, 30, x, 300, 50, x + 150, 300, 30, x, 0, 950, x,
-                              300, 950, x, 150, 1400});
+    markers.frames.push_back(
+        {0, 0, 50, 150, 0, 30, x, 300, 50, x + 150, 300, 30, x, 0, 950, x, 300, 950, x, 150, 1400});
   }
   std::ofstream(dir + "/b_markers.c3d", std::ios::binary) << test::c3d_file(markers);
   std::string out, err;

@@ -268,8 +268,8 @@ TEST(Cli, ObjectsFeetAreTheFootSegmentsOfTheRig) {
   nlohmann::json of_feet = nlohmann::json::array();
   for (const auto& c : all["constraints"]) {
     const std::string o = c["object"];
-    if (c["reference"] == "world" && (o.find("Ankle") != std::string::npos ||
-                                      o.find("Toe") != std::string::npos)) {
+    if (c["reference"] == "world" &&
+        (o.find("Ankle") != std::string::npos || o.find("Toe") != std::string::npos)) {
       of_feet.push_back(c);
     }
   }
