@@ -5,8 +5,9 @@ Makes the benchmark takes from the bundled CMU take (a 500-frame walk: frames 25
 2752-frame take: its motion repeated), then runs each command RUNS times (the long ones a
 third as often) and prints the minimum and the median wall time, with the Python/numpy
 baseline and Python's own start when numpy is installed. Last, the ratio the 20x goal of
-docs/benchmarks.md is about, from runs of the baseline and of `detect` on the 2752 frames that
-alternate, so that both see the same minutes of a shared machine.
+docs/benchmarks.md is about, from runs of the baseline, of `detect` on the 2752 frames and of
+`detect --objects feet` (the baseline's joints) that alternate, so that all three see the same
+minutes of a shared machine.
 Usage: bench/whole_process.py [BUILD_DIR] [RUNS]   (defaults: build, 30)
 Standard library only; run it on an otherwise idle machine.
 """
@@ -91,14 +92,20 @@ def main():
         lo, med = timed(cmd, n, *env)
         print("| %s | %.1f | %.1f |" % (name, lo, med))
     if baseline:
-        ours, theirs = [], []
+        # detect with default settings, detect on the feet only, the baseline, in turn.
+        runs_of = {"detect": [], "detect --objects feet": [], "the baseline": []}
         for _ in range(max(3, runs // 3)):
-            ours.append(timed([exe, "detect", long], 1)[0])
-            theirs.append(timed(baseline, 1)[0])
-        print("\nalternating runs, 2752 frames: detect %.1f ms, the baseline %.1f ms (minimum): "
-              "%.1fx; medians %.1f and %.1f ms: %.1fx" %
-              (min(ours), min(theirs), min(theirs) / min(ours), statistics.median(ours),
-               statistics.median(theirs), statistics.median(theirs) / statistics.median(ours)))
+            runs_of["detect"].append(timed([exe, "detect", long], 1)[0])
+            runs_of["detect --objects feet"].append(
+                timed([exe, "detect", "--objects", "feet", long], 1)[0])
+            runs_of["the baseline"].append(timed(baseline, 1)[0])
+        print("\nalternating runs, 2752 frames, minimum (median) ms:")
+        base_min = min(runs_of["the baseline"])
+        base_median = statistics.median(runs_of["the baseline"])
+        for name, ts in runs_of.items():
+            print("  %s %.1f (%.1f): the baseline's %.1fx (%.1fx)" %
+                  (name, min(ts), statistics.median(ts), base_min / min(ts),
+                   base_median / statistics.median(ts)))
 
 
 if __name__ == "__main__":
