@@ -206,9 +206,18 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
       refs += (refs.empty() ? "" : ",") + r;
     }
   }
-  out << "          references " << refs << ", objects "
-      << (settings.objects.empty() ? std::string("all") : std::to_string(settings.objects.size()))
-      << (settings.keep_implied ? ", implied constraints kept" : "") << "\n";
+  // The objects by name while the line stays within 100 columns, else how many of the take's.
+  const std::string head = "          references " + refs + ", objects ";
+  const std::string tail = settings.keep_implied ? ", implied constraints kept" : "";
+  std::string objects = settings.objects.empty() ? std::string("all") : std::string();
+  for (const std::string& o : settings.objects) {
+    objects += (objects.empty() ? "" : ",") + o;
+  }
+  if (head.size() + objects.size() + tail.size() > 100) {
+    objects =
+        std::to_string(settings.objects.size()) + " of " + std::to_string(take.objects.size());
+  }
+  out << head << objects << tail << "\n";
   for (const auto& [name, r] : settings.zone_radii) {
     out << "          zone radius of " << name << ": " << r << " m\n";
   }

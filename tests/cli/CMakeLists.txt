@@ -102,7 +102,7 @@ cli_test(detect_json 0 ARGS detect --format json ${take}
 cli_test(detect_unknown_object 2 ARGS detect --objects NoSuchBone ${take}
          ERR "unknown object 'NoSuchBone' in --objects")
 cli_test(detect_objects_feet 0 ARGS detect --objects feet ${take}
-         OUT "objects 4\n.*LeftToe against world.*summary   [0-9]+ constraints: .* 4 pairs")
+         OUT "objects LeftAnkle,LeftToe,RightAnkle,RightToe\n.*LeftToe against world.*summary   [0-9]+ constraints: .* 4 pairs")
 cli_test(detect_objects_feet_of_a_take_without_feet 2 ARGS detect --objects feet @INPUT@
          INPUT "${header}Frames: 2\nFrame Time: 0.01\n0 0 0\n1 0 0\n"
          ERR "^stillpoint: error: --objects feet: the take has no foot \\(no segment named with foot or ankle")

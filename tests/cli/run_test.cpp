@@ -232,18 +232,36 @@ TEST(Cli, EventsBoundTheRunsOfTheFeetsWorldConstraints) {
 }
 
 TEST(Cli, TextReportFitsIn100Columns) {
+  const auto fits = [](const std::string& text) {
+    std::istringstream in(text);
+    std::string line;
+    std::size_t lines = 0;
+    while (std::getline(in, line)) {
+      EXPECT_LE(line.size(), 100u) << line;
+      ++lines;
+    }
+    return lines;
+  };
   const Result r = run_cli({"detect", test::bundled_take()});
   ASSERT_EQ(r.code, 0);
-  std::istringstream in(r.out);
-  std::string line;
-  std::size_t lines = 0;
-  while (std::getline(in, line)) {
-    EXPECT_LE(line.size(), 100u) << line;
-    ++lines;
-  }
-  EXPECT_GT(lines, 20u);
+  EXPECT_GT(fits(r.out), 20u);
   EXPECT_NE(r.out.find("footprints LeftAnkle"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("summary "), std::string::npos);
+  EXPECT_NE(r.out.find(", objects all\n"), std::string::npos) << r.out;
+  // The objects examined by name, while they fit; else how many.
+  const Result few = run_cli({"detect", "--objects", "feet,Head", test::bundled_take()});
+  ASSERT_EQ(few.code, 0) << few.err;
+  fits(few.out);
+  EXPECT_NE(few.out.find(", objects LeftAnkle,LeftToe,RightAnkle,RightToe,Head\n"),
+            std::string::npos)
+      << few.out;
+  const Result many = run_cli({"detect", "--objects",
+                               "Hips,LHipJoint,LeftHip,LeftKnee,LeftAnkle,LeftToe,RHipJoint,"
+                               "RightHip,RightKnee,RightAnkle,RightToe,lowerback,Chest",
+                               test::bundled_take()});
+  ASSERT_EQ(many.code, 0) << many.err;
+  fits(many.out);
+  EXPECT_NE(many.out.find(", objects 13 of 31\n"), std::string::npos) << many.out;
 }
 
 // `--objects feet` is the rig's foot segments, as the footprints find them, in take order:
