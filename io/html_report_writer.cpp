@@ -281,8 +281,21 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
       << "<tr><th>drift tolerance</th><td>" << num(settings.drift_tolerance) << " m</td></tr>\n"
       << "<tr><th>min duration</th><td>" << num(settings.min_duration) << " s</td></tr>\n"
       << "<tr><th>zone radius</th><td>" << num(settings.zone_radius) << " m (props "
-      << num(settings.prop_radius) << " m)</td></tr>\n"
-      << (settings.keep_implied
+      << num(settings.prop_radius) << " m)</td></tr>\n";
+  const auto joined = [](const std::vector<std::string>& names, const char* none) {
+    std::string text = names.empty() ? std::string(none) : std::string();
+    for (const std::string& n : names) {
+      text += (text.empty() ? "" : ", ") + n;
+    }
+    return text;
+  };
+  out << "<tr><th>references</th><td>" << escape(joined(settings.references, "world and props"))
+      << "</td></tr>\n"
+      << "<tr><th>objects</th><td>" << escape(joined(settings.objects, "all")) << "</td></tr>\n";
+  for (const auto& [name, r] : settings.zone_radii) {
+    out << "<tr><th>zone radius of " << escape(name) << "</th><td>" << num(r) << " m</td></tr>\n";
+  }
+  out << (settings.keep_implied
               ? "<tr><th>implied</th><td>kept: constraints that follow from others are "
                 "listed</td></tr>\n"
               : "")

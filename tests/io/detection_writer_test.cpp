@@ -77,6 +77,39 @@ TEST(DetectionWriter, ReportsSayWhichFilesWereCutToTheTakesFrames) {
   EXPECT_FALSE(nlohmann::json::parse(uncut.str())["take"].contains("file_frames"));
 }
 
+// Every report says which objects were examined against which references.
+TEST(DetectionWriter, ReportsNameTheObjectsAndReferencesExamined) {
+  const Take take = markers();
+  DetectionSettings settings;
+  settings.references = {"world", take.objects[1].name};
+  settings.objects = {take.objects[0].name};
+  settings.zone_radii = {{take.objects[0].name, 0.2}};
+  const std::vector<Constraint> constraints = {constraint(0, 1, 1, 8)};
+  const DetectionCounts counts{1, 0, {}};
+  std::ostringstream json, text, html;
+  write_detection_json(json, take, settings, constraints, counts);
+  write_detection_text(text, take, settings, constraints, counts);
+  write_html_report(html, take, settings, constraints, counts);
+  const nlohmann::json j = nlohmann::json::parse(json.str());
+  EXPECT_EQ(j["parameters"]["objects"], nlohmann::json({take.objects[0].name}));
+  const std::string refs = "world," + take.objects[1].name;
+  EXPECT_NE(text.str().find("references " + refs + ", objects " + take.objects[0].name + "\n"),
+            std::string::npos)
+      << text.str();
+  EXPECT_NE(
+      html.str().find("<tr><th>references</th><td>world, " + take.objects[1].name + "</td></tr>"),
+      std::string::npos);
+  EXPECT_NE(html.str().find("<tr><th>objects</th><td>" + take.objects[0].name + "</td></tr>"),
+            std::string::npos);
+  EXPECT_NE(html.str().find("<tr><th>zone radius of " + take.objects[0].name + "</th><td>0.2 m"),
+            std::string::npos);
+  std::ostringstream defaults;
+  write_html_report(defaults, take, DetectionSettings{}, constraints, counts);
+  EXPECT_NE(defaults.str().find("<tr><th>references</th><td>world and props</td></tr>"),
+            std::string::npos);
+  EXPECT_NE(defaults.str().find("<tr><th>objects</th><td>all</td></tr>"), std::string::npos);
+}
+
 // summary.feet: the text report's footprints, with each one's first and last frame.
 TEST(DetectionWriter, JsonSummaryListsTheFootprintsOfEachFoot) {
   Take take = markers();
