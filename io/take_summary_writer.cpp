@@ -11,6 +11,7 @@
 #include "io/file_cut_note.hpp"
 #include "io/frame_rate_note.hpp"
 #include "io/json_text.hpp"
+#include "io/report_summary.hpp"
 #include "io/take_json.hpp"
 #include "kernel/ascii.hpp"
 
@@ -69,6 +70,18 @@ void write_take_summary_text(std::ostream& out, const Take& take) {
       write_tree(out, take, i, 0);
     }
   }
+  const std::vector<FootSummary> feet = feet_of(take);
+  if (!feet.empty()) {
+    out << "feet:     " << feet.size()
+        << " (the footprints' feet; --objects feet examines their parts)\n";
+  }
+  for (const FootSummary& f : feet) {
+    out << "  " << f.foot << ':';
+    for (std::size_t k = 0; k < f.parts.size(); ++k) {
+      out << (k ? ", " : " ") << take.objects[f.parts[k]].name;
+    }
+    out << '\n';
+  }
   if (!take.force_plates.empty()) {
     out << "force plates: " << take.force_plates.size() << '\n';
   }
@@ -117,6 +130,15 @@ void write_take_summary_json(std::ostream& out, const Take& take) {
     objects.push_back(std::move(e));
   }
   j["objects"] = std::move(objects);
+  nlohmann::ordered_json feet = nlohmann::ordered_json::array();
+  for (const FootSummary& f : feet_of(take)) {
+    nlohmann::ordered_json parts = nlohmann::ordered_json::array();
+    for (const std::size_t i : f.parts) {
+      parts.push_back(take.objects[i].name);
+    }
+    feet.push_back({{"foot", f.foot}, {"parts", std::move(parts)}});
+  }
+  j["feet"] = std::move(feet);
   nlohmann::ordered_json plates = nlohmann::ordered_json::array();
   for (const ForcePlate& p : take.force_plates) {
     nlohmann::ordered_json e;

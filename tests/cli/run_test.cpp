@@ -45,6 +45,8 @@ TEST(Cli, InfoJson) {
   EXPECT_EQ(j["objects"][0]["name"], "Hips");
   EXPECT_TRUE(j["objects"][0]["parent"].is_null());
   EXPECT_EQ(j["objects"][1]["parent"], "Hips");
+  EXPECT_EQ(j["feet"], nlohmann::json::parse(R"([{"foot": "LeftAnkle", "parts": ["LeftAnkle",
+      "LeftToe"]}, {"foot": "RightAnkle", "parts": ["RightAnkle", "RightToe"]}])"));
 }
 
 TEST(Cli, InfoTextAndGivenUnit) {
@@ -54,6 +56,11 @@ TEST(Cli, InfoTextAndGivenUnit) {
   EXPECT_NE(r.out.find("unit:     in (0.0254 m per unit; given with --unit)"), std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("    LHipJoint"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("feet:     2 (the footprints' feet; --objects feet examines their "
+                       "parts)\n  LeftAnkle: LeftAnkle, LeftToe\n  RightAnkle: RightAnkle, "
+                       "RightToe\n"),
+            std::string::npos)
+      << r.out;
 }
 
 TEST(Cli, HelpForEveryCommand) {
