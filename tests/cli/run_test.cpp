@@ -318,6 +318,35 @@ TEST(Cli, ObjectsFeetAreTheFootSegmentsOfTheRig) {
             "or ankle, no heel or toe markers such as LHEE and LTOE)\n");
 }
 
+// On real takes of other rigs and formats, `--objects feet` gives the feet's constraints of a
+// run over every object, and the same footprints.
+TEST(Cli, ObjectsFeetOfRealTakesGiveTheFullRunsFeet) {
+  STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
+  for (const char* file :
+       {"bandai1_walk_normal_001.bvh", "games105_walk_and_turn_left.bvh",
+        "cmuiclone_002_03_run_jog.bvh", "c3dorg_pyCGM2_CGM24_Walking01_events.c3d",
+        "humoto_carry_side_table_with_both_hands_walk_around-536.glb"}) {
+    const std::string path = dir + "/" + file;
+    const Result feet = run_cli({"detect", "--format", "json", "--objects", "feet", path});
+    const Result every = run_cli({"detect", "--format", "json", path});
+    ASSERT_EQ(feet.code, 0) << feet.err;
+    ASSERT_EQ(every.code, 0) << every.err;
+    const auto j = nlohmann::json::parse(feet.out);
+    const auto all = nlohmann::json::parse(every.out);
+    const auto& names = j["parameters"]["objects"];
+    ASSERT_FALSE(names.empty()) << file;
+    nlohmann::json expected = nlohmann::json::array();
+    for (const auto& c : all["constraints"]) {
+      if (std::find(names.begin(), names.end(), c["object"]) != names.end()) {
+        expected.push_back(c);
+      }
+    }
+    EXPECT_FALSE(expected.empty()) << file;
+    EXPECT_EQ(j["constraints"], expected) << file;
+    EXPECT_EQ(j["summary"]["feet"], all["summary"]["feet"]) << file;
+  }
+}
+
 TEST(Cli, OutputFile) {
   const test::TempFile placeholder("", "unused");
   const std::string out_path = placeholder.path() + ".json";
