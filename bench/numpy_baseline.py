@@ -4,7 +4,9 @@
 What the common heuristics do: read a BVH, run forward kinematics for the foot joints only
 (and their ancestors), and label a foot joint in contact when its speed is below a threshold
 (0.1 m/s here). Reads doubles, vectorised with numpy over frames. Prints the contact frame
-counts. Usage: numpy_baseline.py FILE.bvh METRES_PER_UNIT
+counts, and with --labels writes the per-frame contacts as `stillpoint compare` reads them
+(frame,NAME,... with 0/1; frame f is in contact when the step from f to f + 1 is, the last
+frame as the step before it). Usage: numpy_baseline.py FILE.bvh METRES_PER_UNIT [--labels CSV]
 """
 import sys
 import numpy as np
@@ -66,6 +68,7 @@ def axis_rotations(axis, deg):
 
 def main():
     path, mpu = sys.argv[1], float(sys.argv[2])
+    labels = sys.argv[4] if len(sys.argv) > 4 and sys.argv[3] == "--labels" else None
     joints, channels, offsets, data, frame_time = read_bvh(path)
     n = data.shape[0]
     cols = np.cumsum([0] + [len(c) for c in channels])
@@ -93,9 +96,17 @@ def main():
         else:
             rot[k] = rot[p] @ r
             pos[k] = pos[p] + np.einsum("nij,nj->ni", rot[p], t)
+    contact = {}
     for k in feet:
         speed = np.linalg.norm(np.diff(pos[k], axis=0), axis=1) * mpu / frame_time
-        print(joints[k][0], int((speed < 0.1).sum()), "of", n - 1, "steps in contact")
+        contact[k] = speed < 0.1
+        print(joints[k][0], int(contact[k].sum()), "of", n - 1, "steps in contact")
+    if labels:
+        with open(labels, "w") as out:
+            out.write(",".join(["frame"] + [joints[k][0] for k in feet]) + "\n")
+            for f in range(n):
+                step = min(f, n - 2)
+                out.write(",".join([str(f)] + [str(int(contact[k][step])) for k in feet]) + "\n")
 
 
 if __name__ == "__main__":
