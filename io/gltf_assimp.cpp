@@ -729,37 +729,34 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
       if (object_of[i] < 0) {
         continue;
       }
-      const std::string node = quote_bytes(own_name(nodes[i]->mName.C_Str()));
+      // An error about node i: its name quoted only then (this loop runs per object-frame).
+      const auto fail = [&](const std::string& what) {
+        throw InputError(path, 0, "node " + quote_bytes(own_name(nodes[i]->mName.C_Str())) + what);
+      };
       // Checked here, not only on the keys: static transforms (an FBX node's matrix) and
       // their products may be out of range too.
       if (!world[i].allFinite()) {
-        throw InputError(path, 0,
-                         "node " + node + " has a transform that is not finite on frame " +
-                             std::to_string(f) + ", expected finite transforms");
+        fail(" has a transform that is not finite on frame " + std::to_string(f) +
+             ", expected finite transforms");
       }
       if (world[i].topRightCorner<3, 1>().cwiseAbs().maxCoeff() > kMaxCoordinate) {
-        throw InputError(path, 0,
-                         "node " + node + " lies beyond " + kMaxCoordinateText +
-                             " of the origin on frame " + std::to_string(f) +
-                             ", expected coordinates within it");
+        fail(std::string(" lies beyond ") + kMaxCoordinateText + " of the origin on frame " +
+             std::to_string(f) + ", expected coordinates within it");
       }
       const Eigen::Matrix3d a3 = world[i].topLeftCorner<3, 3>();
       const double det = a3.determinant();
       const double s = std::cbrt(det);  // negative for a mirror
       if (!(std::abs(s) > 0.0)) {
-        throw InputError(path, 0,
-                         "node " + node + " has a zero scale on frame " + std::to_string(f) +
-                             ", expected rigid nodes");
+        fail(" has a zero scale on frame " + std::to_string(f) + ", expected rigid nodes");
       }
       const std::size_t k = static_cast<std::size_t>(object_of[i]);
       Object& o = out.objects[k];
       if (f == 0) {
         mirrored[k] = s < 0.0;
       } else if (mirrored[k] != (s < 0.0)) {
-        throw InputError(path, 0,
-                         "node " + node + (mirrored[k] ? " stops being" : " becomes") +
-                             " mirrored (a negative scale) on frame " + std::to_string(f) +
-                             ", expected rigid nodes");
+        fail(std::string(mirrored[k] ? " stops being" : " becomes") +
+             " mirrored (a negative scale) on frame " + std::to_string(f) +
+             ", expected rigid nodes");
       }
       const bool uniform =
           ((a3 / s).transpose() * (a3 / s) - Eigen::Matrix3d::Identity()).norm() <= 1e-3;
@@ -776,11 +773,8 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
         if (f == 0) {
           stretch_of[k] = p;
         } else if (!stretch_of[k] || (p - *stretch_of[k]).norm() > 1e-3 * stretch_of[k]->norm()) {
-          throw InputError(path, 0,
-                           "node " + node + " changes its non-uniform scale on frame " +
-                               std::to_string(f) +
-                               ", expected rigid nodes (a scale that is uniform, or the same on "
-                               "every frame)");
+          fail(" changes its non-uniform scale on frame " + std::to_string(f) +
+               ", expected rigid nodes (a scale that is uniform, or the same on every frame)");
         }
         o.world[f].rotation = r;
       }
