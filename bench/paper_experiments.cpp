@@ -73,7 +73,7 @@ std::size_t stances(const Take& t, std::size_t j) {
 void report(const std::string& out_dir, const std::string& name, const Take& take,
             const DetectionSettings& s, const Detection& d) {
   std::ofstream html(out_dir + "/" + name + ".html");
-  write_html_report(html, take, s, d.constraints, detection_counts(d));
+  write_html_report(html, take, s, d.constraints, detection_counts(d, take));
 }
 
 std::string feet(const Take& take, const Detection& d) {

@@ -35,7 +35,7 @@ const Detected& detected() {
 template <class Write>
 void write_report(benchmark::State& state, const Write& write) {
   const Detected& d = detected();
-  const DetectionCounts counts = detection_counts(d.detection);
+  const DetectionCounts counts = detection_counts(d.detection, d.take);
   std::size_t bytes = 0;
   for (auto _ : state) {
     std::ostringstream out;

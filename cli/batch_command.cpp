@@ -137,7 +137,7 @@ int run_batch(const BatchOptions& o, std::ostream& out, std::ostream& err, bool 
         clips = take.clips;
         const DetectionSettings settings = settings_for_take(o.settings, take);
         const Detection d = detect_constraints(take, settings, per_take);
-        write_detection_json(line, take, settings, d.constraints, detection_counts(d));
+        write_detection_json(line, take, settings, d.constraints, detection_counts(d, take));
         r.found = d.constraints.size();
       } catch (const std::exception& e) {
         // One bad take never loses the others: it becomes an error line, naming the take's

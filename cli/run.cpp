@@ -151,7 +151,7 @@ int run_detect(const TakeArgs& args, const DetectionSettings& given, std::ostrea
   const Detection d = detect_constraints(take, settings, args.threads);
   stop_workers();  // the last parallel loop is done: the workers leave while the reports are
                    // written
-  const DetectionCounts counts = detection_counts(d);
+  const DetectionCounts counts = detection_counts(d, take);
   if (!args.html.empty()) {
     emit(args.html, out,
          [&](std::ostream& o) { write_html_report(o, take, settings, d.constraints, counts); });

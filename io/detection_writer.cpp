@@ -26,8 +26,12 @@ Json vec(const Eigen::Vector3d& v) {
   return Json::array({v.x(), v.y(), v.z()});
 }
 
+std::string reference_name(const Take& take, const std::optional<std::size_t>& reference) {
+  return reference ? take.objects[*reference].name : "world";
+}
+
 std::string reference_name(const Take& take, const Constraint& c) {
-  return c.reference ? take.objects[*c.reference].name : "world";
+  return reference_name(take, c.reference);
 }
 
 Json parameters(const DetectionSettings& s) {
@@ -151,6 +155,15 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
     }
     j["summary"]["props"] = std::move(props);
   }
+  if (!counts.raised_speed_tolerances.empty()) {
+    nlohmann::ordered_json raised = nlohmann::ordered_json::array();
+    for (const RaisedSpeedTolerance& r : counts.raised_speed_tolerances) {
+      raised.push_back({{"object", take.objects[r.object].name},
+                        {"reference", reference_name(take, r.reference)},
+                        {"speed_tolerance", r.speed}});
+    }
+    j["summary"]["raised_speed_tolerances"] = std::move(raised);
+  }
   out << json_text(j) << '\n';
 }
 
@@ -165,6 +178,29 @@ std::vector<std::pair<std::size_t, const char*>> implied_counts(const DetectionC
                      "more between segments, through a segment between them");
   }
   return out;
+}
+
+std::string raised_tolerances_text(const Take& take, const DetectionCounts& counts,
+                                   std::size_t columns) {
+  const std::vector<RaisedSpeedTolerance>& raised = counts.raised_speed_tolerances;
+  if (raised.empty()) {
+    return {};
+  }
+  const auto most =
+      std::max_element(raised.begin(), raised.end(),
+                       [](const RaisedSpeedTolerance& a, const RaisedSpeedTolerance& b) {
+                         return a.speed < b.speed;
+                       });
+  char head[160];
+  std::snprintf(head, sizeof head, "raised the speed tolerance of %zu of %zu pairs, up to %.3g m/s",
+                raised.size(), counts.pairs, most->speed);
+  const std::string pair = " (" + take.objects[most->object].name + " against " +
+                           reference_name(take, most->reference) + ")";
+  std::string text = head;
+  if (text.size() + pair.size() <= columns) {
+    text += pair;
+  }
+  return text;
 }
 
 void write_detection_text(std::ostream& out, const Take& take, const DetectionSettings& settings,
@@ -285,6 +321,9 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
   out << line;
   for (const auto& [count, what] : implied_counts(counts)) {
     out << "implied   " << count << ' ' << what << " (not listed)\n";
+  }
+  if (const std::string raised = raised_tolerances_text(take, counts, 90); !raised.empty()) {
+    out << "jitter    " << raised << '\n';
   }
   for (const FootSummary& f : s.feet) {
     std::snprintf(line, sizeof line, "footprints %-24s %3zu (%zu frames, %.1f %% of the take)\n",

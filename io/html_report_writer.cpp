@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -277,8 +278,22 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
     out << "<tr><th>clips</th><td>" << escape(line) << "</td></tr>\n";
   }
   out << "<tr><th>speed tolerance</th><td>" << num(settings.speed_tolerance) << " m/s"
-      << (settings.adapt_to_noise ? ", raised to each pair's jitter" : "") << "</td></tr>\n"
-      << "<tr><th>drift tolerance</th><td>" << num(settings.drift_tolerance) << " m</td></tr>\n"
+      << (settings.adapt_to_noise ? ", raised where a pair's jitter is larger"
+                                  : ", not adapted to noise")
+      << "</td></tr>\n";
+  if (const std::string raised =
+          raised_tolerances_text(take, counts, std::numeric_limits<std::size_t>::max());
+      !raised.empty()) {
+    out << "<tr><th>jitter</th><td><details id=\"raised\"><summary>" << escape(raised)
+        << "</summary>";
+    for (const RaisedSpeedTolerance& r : counts.raised_speed_tolerances) {
+      out << "<div>" << escape(take.objects[r.object].name) << " against "
+          << escape(r.reference ? take.objects[*r.reference].name : std::string("world")) << ": "
+          << num(r.speed) << " m/s</div>";
+    }
+    out << "</details></td></tr>\n";
+  }
+  out << "<tr><th>drift tolerance</th><td>" << num(settings.drift_tolerance) << " m</td></tr>\n"
       << "<tr><th>min duration</th><td>" << num(settings.min_duration) << " s</td></tr>\n"
       << "<tr><th>zone radius</th><td>" << num(settings.zone_radius) << " m (props "
       << num(settings.prop_radius) << " m)</td></tr>\n";

@@ -49,6 +49,7 @@ Detection detect_constraints(const Take& take, const DetectionSettings& settings
       d.examined_against_world.end());
   std::vector<std::vector<Constraint>> per_pair(pairs.size());
   std::vector<std::size_t> elementary_count(pairs.size(), 0);
+  std::vector<double> pair_step(pairs.size(), 0.0);
   // A thread for every 1 000 pair-frames: with the workers started while the files are read
   // and their heaps in huge pages, a second thread pays from a few hundred frames on (the
   // 500-frame walk, 15 500 pair-frames: docs/benchmarks.md).
@@ -67,6 +68,7 @@ Detection detect_constraints(const Take& take, const DetectionSettings& settings
     // white noise at a high frame rate does not break a constraint into pieces.
     const double step = settings.adapt_to_noise ? noise_adapted_step(poses, zone, d.tolerances.step)
                                                 : d.tolerances.step;
+    pair_step[k] = step;
     const std::vector<ElementaryConstraint> elementary = elementary_constraints(poses, zone, step);
     elementary_count[k] = elementary.size();
     per_pair[k] = reduce_pair(poses, zone, elementary, d.tolerances);
@@ -78,6 +80,9 @@ Detection detect_constraints(const Take& take, const DetectionSettings& settings
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     d.elementary += elementary_count[k];
     d.constraints.insert(d.constraints.end(), per_pair[k].begin(), per_pair[k].end());
+    if (pair_step[k] > d.tolerances.step) {
+      d.raised_steps.push_back({pairs[k].object, pairs[k].reference, pair_step[k]});
+    }
   }
   // The minimal set across pairs: drop constraints between objects that follow from both
   // being still against the world (a foot planted beside a box at rest). Only pairs of

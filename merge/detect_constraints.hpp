@@ -2,6 +2,7 @@
 // The whole detection of a take: pairs, elementary constraints, temporal merge.
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "kernel/constraint.hpp"
@@ -10,6 +11,14 @@
 #include "merge/reduction.hpp"
 
 namespace stillpoint {
+
+// A pair whose per-step tolerance its own jitter raised above the speed tolerance
+// (DetectionSettings::adapt_to_noise, detect/noise_floor.hpp).
+struct RaisedStep {
+  std::size_t object = 0;
+  std::optional<std::size_t> reference;  // nullopt: the world
+  double step = 0.0;                     // the per-step tolerance used, file units per step
+};
 
 struct Detection {
   std::vector<Constraint> constraints;  // by object, then world before objects, then start
@@ -27,6 +36,9 @@ struct Detection {
   // The objects examined against the world, in take order.
   std::vector<std::size_t> examined_against_world;
   PairTolerances tolerances;  // the settings in the take's unit and frame rate
+  // The pairs whose per-step tolerance was raised above tolerances.step, in pair order (by
+  // object, then reference, the world first); empty without noise adaptation.
+  std::vector<RaisedStep> raised_steps;
 };
 
 // The tolerances of `settings` for `take`: speeds times the frame time, lengths divided by

@@ -18,6 +18,7 @@ add_executable(stillpoint_tests
   kernel/worker_pool_test.cpp
   detect/elementary_constraint_test.cpp
   detect/noise_floor_test.cpp
+  merge/detect_constraints_test.cpp
   merge/determinism_test.cpp
   merge/temporal_graph_test.cpp
   merge/interval_cache_test.cpp

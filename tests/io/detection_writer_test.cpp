@@ -298,5 +298,56 @@ TEST(DetectionWriter, ReportsCountTheConstraintsImpliedThroughTheWorldAndAlongSk
   EXPECT_EQ(quiet.str().find("implied"), std::string::npos);  // none: no line
 }
 
+// The pairs whose speed tolerance their jitter raised are listed with the tolerance used, in
+// the JSON summary, the text summary (the largest, naming its pair while the line fits in
+// 100 columns) and the HTML settings; no key, line or row when none was.
+TEST(DetectionWriter, ReportsListTheSpeedTolerancesRaisedByJitter) {
+  const Take take = markers();
+  const std::vector<Constraint> constraints = {constraint(1, std::nullopt, 0, 6)};
+  DetectionCounts counts{3, 0, {}};
+  counts.raised_speed_tolerances = {{0, std::nullopt, 0.75}, {1, 0, 1.25}};
+  std::ostringstream json, text, html;
+  write_detection_json(json, take, DetectionSettings{}, constraints, counts);
+  const nlohmann::json raised =
+      nlohmann::json::parse(json.str())["summary"]["raised_speed_tolerances"];
+  ASSERT_EQ(raised.size(), 2u);
+  EXPECT_EQ(
+      raised[0],
+      nlohmann::json({{"object", "hand"}, {"reference", "world"}, {"speed_tolerance", 0.75}}));
+  EXPECT_EQ(raised[1]["object"], "box");
+  EXPECT_EQ(raised[1]["reference"], "hand");
+  EXPECT_EQ(raised[1]["speed_tolerance"], 1.25);
+  write_detection_text(text, take, DetectionSettings{}, constraints, counts);
+  EXPECT_NE(text.str().find("\njitter    raised the speed tolerance of 2 of 3 pairs, up to 1.25 "
+                            "m/s (box against hand)\n"),
+            std::string::npos)
+      << text.str();
+  write_html_report(html, take, DetectionSettings{}, constraints, counts);
+  EXPECT_NE(html.str().find("<summary>raised the speed tolerance of 2 of 3 pairs, up to 1.25 m/s "
+                            "(box against hand)</summary><div>hand against world: 0.75 m/s</div>"
+                            "<div>box against hand: 1.25 m/s</div>"),
+            std::string::npos);
+
+  // A long name leaves the pair out of the text line, not the count.
+  Take long_names = take;
+  long_names.objects[1].name = std::string(40, 'b');
+  std::ostringstream wide;
+  write_detection_text(wide, long_names, DetectionSettings{}, constraints, counts);
+  const std::size_t at = wide.str().find("\njitter    ");
+  ASSERT_NE(at, std::string::npos);
+  const std::string line = wide.str().substr(at + 1, wide.str().find('\n', at + 1) - at - 1);
+  EXPECT_EQ(line, "jitter    raised the speed tolerance of 2 of 3 pairs, up to 1.25 m/s");
+
+  std::ostringstream quiet_json, quiet_text, quiet_html;
+  const DetectionCounts none{3, 0, {}};
+  write_detection_json(quiet_json, take, DetectionSettings{}, constraints, none);
+  EXPECT_FALSE(
+      nlohmann::json::parse(quiet_json.str())["summary"].contains("raised_speed_tolerances"));
+  write_detection_text(quiet_text, take, DetectionSettings{}, constraints, none);
+  EXPECT_EQ(quiet_text.str().find("jitter"), std::string::npos);
+  write_html_report(quiet_html, take, DetectionSettings{}, constraints, none);
+  EXPECT_EQ(quiet_html.str().find("id=\"raised\""), std::string::npos);
+}
+
 }  // namespace
 }  // namespace stillpoint

@@ -17,7 +17,7 @@ std::string report(const Take& take, std::size_t threads) {
   s.references = {"all"};
   const Detection d = detect_constraints(take, s, threads);
   std::ostringstream out;
-  write_detection_json(out, take, s, d.constraints, detection_counts(d));
+  write_detection_json(out, take, s, d.constraints, detection_counts(d, take));
   return out.str();
 }
 
