@@ -123,6 +123,14 @@ add_test(NAME cli.html_report_of_a_prop_take_renders_in_chromium
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/html_prop -P ${CMAKE_CURRENT_SOURCE_DIR}/html_report_check.cmake)
 set_tests_properties(cli.html_report_of_a_prop_take_renders_in_chromium PROPERTIES SKIP_RETURN_CODE 77
                      TIMEOUT 180)
+# Every segment against every other: 77 of the 496 pairs have their speed tolerance raised
+# by their jitter, which the settings list.
+add_test(NAME cli.html_report_lists_the_raised_tolerances
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:stillpoint> -DTAKE=${take}
+                 "-DARGS=--references all" -DIDS=raised
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/html_all -P ${CMAKE_CURRENT_SOURCE_DIR}/html_report_check.cmake)
+set_tests_properties(cli.html_report_lists_the_raised_tolerances PROPERTIES SKIP_RETURN_CODE 77
+                     TIMEOUT 180)
 
 cli_test(compare_help 0 ARGS compare --help OUT "Examples")
 cli_test(batch_help 0 ARGS batch --help OUT "Examples")

@@ -1,14 +1,16 @@
 # Renders the HTML report in headless Chromium and checks that it is not blank, that its
 # elements are there, that it holds the same constraints as the JSON, and that it refers to
-# nothing outside itself. -DEXE=stillpoint -DTAKE=... -DWORK=dir. Skips (exit 77) without
-# Chromium.
+# nothing outside itself. -DEXE=stillpoint -DTAKE=... -DWORK=dir, and optionally
+# -DARGS="more detect options" and -DIDS="more element ids the page must have". Skips (exit 77)
+# without Chromium.
 find_program(CHROMIUM NAMES chromium chromium-browser)
 if(NOT CHROMIUM)
   message("chromium not found: skipped")
   cmake_language(EXIT 77)
 endif()
 file(MAKE_DIRECTORY "${WORK}")
-execute_process(COMMAND "${EXE}" detect "${TAKE}" --format json -o "${WORK}/report.json"
+separate_arguments(extra UNIX_COMMAND "${ARGS}")
+execute_process(COMMAND "${EXE}" detect "${TAKE}" ${extra} --format json -o "${WORK}/report.json"
                         --html "${WORK}/report.html" RESULT_VARIABLE code)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "stillpoint detect failed: ${code}")
@@ -28,7 +30,9 @@ endif()
 if(NOT dom MATCHES "data-rendered=\"([0-9]+)\"" OR CMAKE_MATCH_1 LESS 10)
   message(FATAL_ERROR "the page rendered blank (data-rendered missing or below 10)")
 endif()
-foreach(id timeline topview settings summary)
+set(rendered "${CMAKE_MATCH_1}")
+separate_arguments(ids UNIX_COMMAND "${IDS}")
+foreach(id timeline topview settings summary ${ids})
   if(NOT dom MATCHES "id=\"${id}\"")
     message(FATAL_ERROR "element #${id} missing from the rendered page")
   endif()
@@ -41,4 +45,4 @@ list(LENGTH rects n_html)
 if(NOT n_json EQUAL n_html OR n_json EQUAL 0)
   message(FATAL_ERROR "the JSON has ${n_json} constraints, the timeline ${n_html}")
 endif()
-message("rendered ${CMAKE_MATCH_1} elements; ${n_html} constraints in both")
+message("rendered ${rendered} elements; ${n_html} constraints in both")
