@@ -83,8 +83,20 @@ void timeline(std::ostream& out, const Take& take, const std::vector<Constraint>
       rows.push_back(key);
     }
   }
-  const double label = 260, width = 1000, row_h = 16;
-  const double plot = width - label - 10;
+  // The labels' column fits the longest label (11 px text, at most 7 px a character), from
+  // 260 to 480 px; a longer label shows its end, after an ellipsis, and all of it on hover.
+  constexpr std::size_t kLabelChars = 68;
+  constexpr double kCharWidth = 7.0;
+  const auto row_name = [&](std::size_t r) {
+    return take.objects[rows[r].first].name + " / " +
+           (rows[r].second ? take.objects[*rows[r].second].name : "world");
+  };
+  std::size_t longest = 0;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    longest = std::max(longest, std::min(row_name(r).size(), kLabelChars));
+  }
+  const double label = std::max(260.0, 12.0 + kCharWidth * static_cast<double>(longest));
+  const double plot = 730, width = label + plot + 10, row_h = 16;
   const double h = row_h * static_cast<double>(rows.size()) + 30;
   const double x_per_frame = plot / static_cast<double>(std::max<std::size_t>(1, take.frames - 1));
   out << "<svg id=\"timeline\" width=\"" << width << "\" height=\"" << h << "\" viewBox=\"0 0 "
@@ -98,10 +110,19 @@ void timeline(std::ostream& out, const Take& take, const std::vector<Constraint>
   }
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const double y = static_cast<double>(r) * row_h;
-    const std::string name = take.objects[rows[r].first].name + " / " +
-                             (rows[r].second ? take.objects[*rows[r].second].name : "world");
-    out << "<text x=\"" << label - 6 << "\" y=\"" << y + 12 << "\" class=\"row\">" << escape(name)
-        << "</text>\n";
+    const std::string name = row_name(r);
+    out << "<text x=\"" << label - 6 << "\" y=\"" << y + 12 << "\" class=\"row\">";
+    if (name.size() > kLabelChars) {
+      // The end of the name, from a character's first byte (UTF-8).
+      std::size_t from = name.size() - (kLabelChars - 1);
+      while (from < name.size() && (static_cast<unsigned char>(name[from]) & 0xC0) == 0x80) {
+        ++from;
+      }
+      out << "<title>" << escape(name) << "</title>\u2026" << escape(name.substr(from));
+    } else {
+      out << escape(name);
+    }
+    out << "</text>\n";
     for (const Constraint& c : cs) {
       if (c.object != rows[r].first || c.reference != rows[r].second) {
         continue;

@@ -349,5 +349,36 @@ TEST(DetectionWriter, ReportsListTheSpeedTolerancesRaisedByJitter) {
   EXPECT_EQ(quiet_html.str().find("id=\"raised\""), std::string::npos);
 }
 
+// The timeline's labels column fits long names (a file's stem before each name, as when
+// several files form the take), and a name too long for it shows its end, whole on hover.
+TEST(DetectionWriter, HtmlTimelineLabelsFitLongNames) {
+  Take take = markers();
+  const std::vector<Constraint> constraints = {constraint(0, std::nullopt, 0, 6),
+                                               constraint(1, 0, 1, 8)};
+  const auto svg_width = [&](const Take& t) {
+    std::ostringstream html;
+    write_html_report(html, t, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
+    const std::string page = html.str();
+    const std::size_t at = page.find("<svg id=\"timeline\" width=\"");
+    EXPECT_NE(at, std::string::npos);
+    return std::make_pair(std::stod(page.substr(at + 26)), page);
+  };
+  EXPECT_EQ(svg_width(take).first, 1000.0);  // short names: the 260 px column
+
+  take.objects[0].name = "manipnet_mug1_leftHand:THUMB_CMC_FE";  // 43 characters with " / world"
+  const auto [wide, page] = svg_width(take);
+  EXPECT_EQ(wide, 12.0 + 7.0 * 43 + 740);
+  EXPECT_NE(page.find("class=\"row\">manipnet_mug1_leftHand:THUMB_CMC_FE / world</text>"),
+            std::string::npos);
+
+  take.objects[0].name = std::string(60, 'a') + "_tail_\xc3\xa9_end";  // 72 bytes, an é among them
+  const auto [widest, long_page] = svg_width(take);
+  EXPECT_EQ(widest, 12.0 + 7.0 * 68 + 740);
+  const std::string full = take.objects[0].name + " / world";
+  EXPECT_NE(long_page.find("class=\"row\"><title>" + full + "</title>\u2026" +
+                           full.substr(full.size() - 67) + "</text>"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace stillpoint
