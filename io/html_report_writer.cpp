@@ -168,6 +168,9 @@ void top_view(std::ostream& out, const Take& take, const std::vector<Constraint>
   const auto px = [&](const Eigen::Vector3d& p) {
     return std::make_pair(pad + (p[a] - lo[a]) * scale, height - pad - (p[b] - lo[b]) * scale);
   };
+  // Lines are drawn 0.1 m either side of their point, or a fortieth of the scene's width when
+  // that is less (the hinges of a hand's fingers over a table top).
+  const double half_line = std::min(0.1 / take.metres_per_unit, std::max(ra, rb) / 40.0);
   out << "<svg id=\"topview\" width=\"" << size << "\" height=\"" << num(height, 6)
       << "\" viewBox=\"0 0 " << size << ' ' << num(height, 6) << "\">\n"
       << "<rect x=\"0\" y=\"0\" width=\"" << size << "\" height=\"" << num(height, 6)
@@ -178,7 +181,7 @@ void top_view(std::ostream& out, const Take& take, const std::vector<Constraint>
     out << "<g class=\"w " << kind_name(c->kind) << (foot ? " foot" : "") << "\"><title>"
         << escape(details(take, *c)) << "</title>";
     if (c->kind == ConstraintKind::line) {
-      const Eigen::Vector3d d = c->direction * (0.1 / take.metres_per_unit);
+      const Eigen::Vector3d d = c->direction * half_line;
       const auto [x0, y0] = px(c->point - d);
       const auto [x1, y1] = px(c->point + d);
       out << "<line x1=\"" << num(x0, 6) << "\" y1=\"" << num(y0, 6) << "\" x2=\"" << num(x1, 6)

@@ -380,5 +380,27 @@ TEST(DetectionWriter, HtmlTimelineLabelsFitLongNames) {
             std::string::npos);
 }
 
+// The top view draws a line 0.1 m either side of its point, or a fortieth of the scene's
+// width when that is less: a hand's hinges over a table top stay apart.
+TEST(DetectionWriter, HtmlTopViewLinesScaleWithTheScene) {
+  const auto line_length = [](double scene_mm) {
+    const Take take = markers();  // millimetres, +Y up (no feet): the ground is x and z
+    Constraint hinge = constraint(0, std::nullopt, 0, 6, ConstraintKind::line);
+    hinge.direction = Eigen::Vector3d::UnitX();
+    Constraint far = constraint(1, std::nullopt, 0, 6);
+    far.point = Eigen::Vector3d(scene_mm, 0, 0);
+    std::ostringstream html;
+    write_html_report(html, take, DetectionSettings{}, {hinge, far}, DetectionCounts{2, 0, {}});
+    const std::string page = html.str();
+    const std::size_t at = page.find("<line x1=\"", page.find("id=\"topview\""));
+    EXPECT_NE(at, std::string::npos);
+    const double x1 = std::stod(page.substr(at + 10));
+    const double x2 = std::stod(page.substr(page.find("x2=\"", at) + 4));
+    return (x2 - x1) / (920.0 / scene_mm);  // in millimetres: 920 px across the scene
+  };
+  EXPECT_NEAR(line_length(400.0), 20.0, 1e-3);    // a fortieth of 400 mm either side
+  EXPECT_NEAR(line_length(8000.0), 200.0, 1e-3);  // 0.1 m either side
+}
+
 }  // namespace
 }  // namespace stillpoint
