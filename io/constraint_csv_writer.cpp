@@ -31,9 +31,8 @@ void write_constraints_csv(std::ostream& out, const Take& take,
   for (const Constraint& c : constraints) {
     const bool line = c.kind == ConstraintKind::line;
     out << csv_field(take.objects[c.object].name) << ','
-        << csv_field(c.reference ? take.objects[*c.reference].name : "world") << ','
-        << kind_name(c.kind) << ',' << c.start << ',' << c.end << ','
-        << number(static_cast<double>(c.start) / take.fps) << ','
+        << csv_field(reference_name(take, c.reference)) << ',' << kind_name(c.kind) << ','
+        << c.start << ',' << c.end << ',' << number(static_cast<double>(c.start) / take.fps) << ','
         << number(static_cast<double>(c.end) / take.fps) << ','
         << number(static_cast<double>(c.end - c.start) / take.fps) << ',' << triple(c.point, true)
         << ',' << triple(c.direction, line) << ',' << triple(c.local_point, true) << ','

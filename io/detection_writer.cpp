@@ -26,14 +26,6 @@ Json vec(const Eigen::Vector3d& v) {
   return Json::array({v.x(), v.y(), v.z()});
 }
 
-std::string reference_name(const Take& take, const std::optional<std::size_t>& reference) {
-  return reference ? take.objects[*reference].name : "world";
-}
-
-std::string reference_name(const Take& take, const Constraint& c) {
-  return reference_name(take, c.reference);
-}
-
 Json parameters(const DetectionSettings& s) {
   Json p;
   p["speed_tolerance"] = s.speed_tolerance;
@@ -80,7 +72,7 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
   for (const Constraint& c : constraints) {
     Json e;
     e["object"] = take.objects[c.object].name;
-    e["reference"] = reference_name(take, c);
+    e["reference"] = reference_name(take, c.reference);
     e["kind"] = std::string(kind_name(c.kind));
     e["start"] = c.start;
     e["end"] = c.end;
@@ -263,7 +255,8 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
   std::string row;
   std::string direction;
   for (const Constraint& c : constraints) {
-    const std::string g = take.objects[c.object].name + " against " + reference_name(take, c);
+    const std::string g =
+        take.objects[c.object].name + " against " + reference_name(take, c.reference);
     if (g != group) {
       group = g;
       std::size_t n = 0;

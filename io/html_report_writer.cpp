@@ -57,17 +57,13 @@ const char* colour(ConstraintKind k) {
   return "#000";
 }
 
-std::string ref_name(const Take& take, const Constraint& c) {
-  return c.reference ? take.objects[*c.reference].name : "world";
-}
-
 std::string interpolated_note(const Take& take, const Constraint& c) {
   const std::size_t n = interpolated_frames(take, c);
   return n > 0 ? ", " + std::to_string(n) + " frames interpolated" : std::string();
 }
 
 std::string details(const Take& take, const Constraint& c) {
-  return take.objects[c.object].name + " / " + ref_name(take, c) + ": " +
+  return take.objects[c.object].name + " / " + reference_name(take, c.reference) + ": " +
          std::string(kind_name(c.kind)) + ", frames " + std::to_string(c.start) + "-" +
          std::to_string(c.end) + " (" + num(c.start / take.fps) + "-" + num(c.end / take.fps) +
          " s), point (" + num(c.point.x()) + ", " + num(c.point.y()) + ", " + num(c.point.z()) +
@@ -88,8 +84,7 @@ void timeline(std::ostream& out, const Take& take, const std::vector<Constraint>
   constexpr std::size_t kLabelChars = 68;
   constexpr double kCharWidth = 7.0;
   const auto row_name = [&](std::size_t r) {
-    return take.objects[rows[r].first].name + " / " +
-           (rows[r].second ? take.objects[*rows[r].second].name : "world");
+    return take.objects[rows[r].first].name + " / " + reference_name(take, rows[r].second);
   };
   std::size_t longest = 0;
   for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -312,8 +307,7 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
         << "</summary>";
     for (const RaisedSpeedTolerance& r : counts.raised_speed_tolerances) {
       out << "<div>" << escape(take.objects[r.object].name) << " against "
-          << escape(r.reference ? take.objects[*r.reference].name : std::string("world")) << ": "
-          << num(r.speed) << " m/s</div>";
+          << escape(reference_name(take, r.reference)) << ": " << num(r.speed) << " m/s</div>";
     }
     out << "</details></td></tr>\n";
   }

@@ -162,6 +162,10 @@ std::optional<std::size_t> find_object(const Take& take, std::string_view name) 
   return std::nullopt;
 }
 
+std::string reference_name(const Take& take, const std::optional<std::size_t>& reference) {
+  return reference ? take.objects[*reference].name : "world";
+}
+
 std::vector<std::size_t> children_of(const Take& take, std::size_t index) {
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < take.objects.size(); ++i) {

@@ -180,6 +180,9 @@ void drop_prop_zone_points(std::vector<Object>& objects);
 // Index of the object called `name`, or nullopt.
 std::optional<std::size_t> find_object(const Take& take, std::string_view name);
 
+// The name of a reference: its object's, or "world" for nullopt.
+std::string reference_name(const Take& take, const std::optional<std::size_t>& reference);
+
 // Indices of the direct children of object `index`, in take order.
 std::vector<std::size_t> children_of(const Take& take, std::size_t index);
 
