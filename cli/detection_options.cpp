@@ -66,6 +66,9 @@ void add_detection_options(CLI::App& cmd, DetectionOptions& o) {
   cmd.add_flag("--both-directions", o.settings.both_directions,
                "sweep the frames backward too: the constraints do not depend on the direction "
                "of time (1.2 to 1.7 times the detection time)");
+  cmd.add_flag("--split-at-gaps", o.settings.split_at_gaps,
+               "end constraints at frames filled in for a C3D or TRC marker that was not seen: "
+               "constraints on measured frames only (half the minimum duration beside a gap)");
 }
 
 bool finish_detection_options(DetectionOptions& o, std::ostream& err) {

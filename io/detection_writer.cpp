@@ -43,6 +43,7 @@ Json parameters(const DetectionSettings& s) {
   p["zone_radii"] = radii;
   p["keep_implied"] = s.keep_implied;
   p["both_directions"] = s.both_directions;
+  p["split_at_gaps"] = s.split_at_gaps;
   p["references"] = s.references.empty() ? Json::array({"world", "props"}) : Json(s.references);
   p["objects"] = s.objects.empty() ? Json::array({"all"}) : Json(s.objects);
   p["units"] = {{"speed_tolerance", "m/s"}, {"drift_tolerance", "m"}, {"creep_speed", "m/s"},
@@ -275,6 +276,9 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
   }
   if (settings.both_directions) {
     out << "          swept forward and backward in time\n";
+  }
+  if (settings.split_at_gaps) {
+    out << "          split at gaps: constraints on measured frames only\n";
   }
 
   // Constraints grouped by reference, then object, in report order.

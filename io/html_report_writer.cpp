@@ -351,6 +351,9 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
       << (settings.both_directions
               ? "<tr><th>sweeps</th><td>forward and backward in time</td></tr>\n"
               : "")
+      << (settings.split_at_gaps
+              ? "<tr><th>gaps</th><td>split at: constraints on measured frames only</td></tr>\n"
+              : "")
       << "</table>\n";
   out << "<h2>Summary</h2>\n<table id=\"summary\">\n<tr><th>constraints</th><td>"
       << constraints.size() << " (" << s.rigid << " rigid, " << s.line << " line, " << s.point

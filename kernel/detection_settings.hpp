@@ -48,6 +48,12 @@ struct DetectionSettings {
   // the detection time and with more constraints where two windows of one stillness differ.
   // Default false (docs/detection.md, "Direction of time").
   bool both_directions = false;
+  // End constraints at frames filled in rather than measured (C3D and TRC gaps, Object::filled)
+  // for either object of a pair: no step touching such a frame is an elementary constraint, so
+  // a constraint holds on measured frames only, and one that a gap cuts, like one the take's
+  // first or last frame cuts, needs half of min_duration. Default false: gaps are interpolated
+  // and each constraint says how many of its frames were (interpolated_frames).
+  bool split_at_gaps = false;
 
   // Throws std::invalid_argument naming the first setting out of range.
   void validate() const;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "detect/elementary_constraint.hpp"
 #include "detect/noise_floor.hpp"
@@ -14,6 +15,36 @@
 #include "merge/world_implication.hpp"
 
 namespace stillpoint {
+
+namespace {
+
+// Per frame, 1 where the pose of the pair's object or of its reference was filled in, not
+// measured (Object::filled); empty when both were measured on every frame.
+std::vector<char> unmeasured_frames(const Take& take, const ObjectPair& pair) {
+  const Object& object = take.objects[pair.object];
+  const Object* reference = pair.reference ? &take.objects[*pair.reference] : nullptr;
+  if (object.filled_frames() == 0 && (reference == nullptr || reference->filled_frames() == 0)) {
+    return {};
+  }
+  std::vector<char> out(take.frames, 0);
+  for (std::size_t f = 0; f < take.frames; ++f) {
+    out[f] = object.filled_at(f) || (reference != nullptr && reference->filled_at(f)) ? 1 : 0;
+  }
+  return out;
+}
+
+// `elementary` without the steps from or to a frame of `unmeasured`.
+std::vector<ElementaryConstraint> measured_steps(std::vector<ElementaryConstraint> elementary,
+                                                 const std::vector<char>& unmeasured) {
+  const auto touches_gap = [&](const ElementaryConstraint& e) {
+    return unmeasured[e.step] != 0 || unmeasured[e.step + 1] != 0;
+  };
+  elementary.erase(std::remove_if(elementary.begin(), elementary.end(), touches_gap),
+                   elementary.end());
+  return elementary;
+}
+
+}  // namespace
 
 PairTolerances pair_tolerances(const Take& take, const DetectionSettings& settings) {
   PairTolerances t;
@@ -70,9 +101,14 @@ Detection detect_constraints(const Take& take, const DetectionSettings& settings
     const double step = settings.adapt_to_noise ? noise_adapted_step(poses, zone, d.tolerances.step)
                                                 : d.tolerances.step;
     pair_step[k] = step;
-    const std::vector<ElementaryConstraint> elementary = elementary_constraints(poses, zone, step);
+    const std::vector<char> unmeasured =
+        settings.split_at_gaps ? unmeasured_frames(take, pair) : std::vector<char>{};
+    std::vector<ElementaryConstraint> elementary = elementary_constraints(poses, zone, step);
+    if (!unmeasured.empty()) {
+      elementary = measured_steps(std::move(elementary), unmeasured);
+    }
     elementary_count[k] = elementary.size();
-    per_pair[k] = reduce_pair(poses, zone, elementary, d.tolerances);
+    per_pair[k] = reduce_pair(poses, zone, elementary, d.tolerances, unmeasured);
     for (Constraint& c : per_pair[k]) {
       c.object = pair.object;
       c.reference = pair.reference;

@@ -217,13 +217,15 @@ bool implied_by(const Constraint& c, const Constraint& other, bool other_first, 
 
 std::vector<Constraint> reduce_pair(const std::vector<RigidTransform>& poses, const Zone& zone,
                                     const std::vector<ElementaryConstraint>& elementary,
-                                    const PairTolerances& tol) {
+                                    const PairTolerances& tol,
+                                    const std::vector<char>& unmeasured) {
   const IntervalFit fit(poses, zone, tol.drift, tol.trim_floor, tol.creep);
   std::vector<Constraint> found;
-  // A constraint cut by the start or the end of the take may have lasted longer: half the
-  // minimum duration is enough for it.
+  // A constraint cut by the start or the end of the take, or by a gap, may have lasted
+  // longer: half the minimum duration is enough for it.
+  const auto gap = [&](std::size_t f) { return f < unmeasured.size() && unmeasured[f] != 0; };
   const auto long_enough = [&](std::size_t start, std::size_t end) {
-    const bool cut = start == 0 || end + 1 == poses.size();
+    const bool cut = start == 0 || end + 1 == poses.size() || gap(start - 1) || gap(end + 1);
     return end - start >= tol.min_frames || (cut && 2 * (end - start) >= tol.min_frames);
   };
   const auto keep = [&](ConstraintKind kind, const std::vector<Window>& windows) {

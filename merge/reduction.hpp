@@ -37,12 +37,16 @@ struct PairTolerances {
 // both_directions also backward, the windows of both kept), their ends trimmed of frames
 // that deviate more than the constraint's own noise (3 times its median deviation, at least
 // trim_floor), and kept when they last at least min_frames (half of it when they touch the first or
-// last frame: the take may have cut them short). Then no constraint implied by another is kept: a
-// line or point within a rigid interval, a point on a line within its interval, or a constraint
-// inside another of the same kind and geometry. The result is sorted by (start, kind, end); object
-// and reference are left unset.
+// last frame, or a frame next to one of `unmeasured`: the take or a gap may have cut them short).
+// Then no constraint implied by another is kept: a line or point within a rigid interval, a point
+// on a line within its interval, or a constraint inside another of the same kind and geometry. The
+// result is sorted by (start, kind, end); object and reference are left unset. `unmeasured`: per
+// frame, 1 where the pose of either object was filled in, not measured, and no elementary
+// constraint touches it (DetectionSettings:: split_at_gaps); empty when every frame counts as
+// measured.
 std::vector<Constraint> reduce_pair(const std::vector<RigidTransform>& poses, const Zone& zone,
                                     const std::vector<ElementaryConstraint>& elementary,
-                                    const PairTolerances& tolerances);
+                                    const PairTolerances& tolerances,
+                                    const std::vector<char>& unmeasured = {});
 
 }  // namespace stillpoint

@@ -34,6 +34,11 @@ cli_test(detect_both_directions 0 ARGS detect --both-directions ${take}
          OUT "swept forward and backward in time\n.*summary   555 constraints")
 cli_test(detect_both_directions_json 0 ARGS detect --both-directions --format json ${take}
          OUT "\"keep_implied\":false,\"both_directions\":true")
+# A BVH take has no gap: split at gaps, it gives the default's constraints.
+cli_test(detect_split_at_gaps 0 ARGS detect --split-at-gaps ${take}
+         OUT "split at gaps: constraints on measured frames only\n.*summary   401 constraints")
+cli_test(detect_split_at_gaps_json 0 ARGS detect --split-at-gaps --format json ${take}
+         OUT "\"both_directions\":false,\"split_at_gaps\":true")
 set(blender ${PROJECT_SOURCE_DIR}/tests/data/blender)
 cli_test(info_files_in_two_units 0 ARGS info ${blender}/cmu_131_01_ball_blender.fbx
          ${blender}/cmu_131_01_ball_blender.glb OUT "declares m, converted to cm")

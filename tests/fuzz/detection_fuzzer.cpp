@@ -5,10 +5,13 @@
 // time: a byte with its high bit set holds the whole pose (exact repeats: zero motion, zero
 // variance), others turn one joint or move one root by a quantised step (exact small angles,
 // repeated axes, motion along one line). Every pair is examined (`--references all`), with
-// sweeps both ways (`--both-directions`) when the input's length is odd.
+// sweeps both ways (`--both-directions`) when the input's length is odd, and split at gaps
+// (`--split-at-gaps`) when half its length is: bytes 14 and 15 mark the prop's and the lower
+// segment's pose filled in on their frame.
 // Checked beyond the sanitizers': the same constraints, to the bit, on one and on two
 // threads; every constraint within the take, at least the minimum duration long (half at its
-// ends), its drift within the drift tolerance, a line's directions unit vectors.
+// ends, and beside a gap when split at gaps), on no filled frame when split at gaps, its drift
+// within the drift tolerance, a line's directions unit vectors.
 //
 // Built with -DSTILLPOINT_FUZZ=ON and clang (tests/fuzz/README.md).
 
@@ -89,6 +92,11 @@ stillpoint::Take take_from(const std::uint8_t* data, std::size_t size) {
         ball[what - 8] += step * 0.25;
       } else if (what < 14) {
         ball[what - 11] = root[what - 11] + 10.0;  // the ball to the hips: held still
+      } else {
+        // The ball's (14) or the ankle's (15) pose on this frame counts as filled in.
+        std::vector<char>& filled = take.objects[what == 14 ? 3 : 2].filled;
+        filled.resize(take.frames, 0);
+        filled[f] = 1;
       }
     }
     RigidTransform hips;
@@ -121,6 +129,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   stillpoint::DetectionSettings settings;
   settings.references = {"all"};
   settings.both_directions = size % 2 == 1;
+  settings.split_at_gaps = size / 2 % 2 == 1;
   const Detection one = stillpoint::detect_constraints(take, settings, 1);
   const Detection two = stillpoint::detect_constraints(take, settings, 2);
   if (one.constraints.size() != two.constraints.size()) {
@@ -138,7 +147,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           (!c.reference || *c.reference < take.objects.size()))) {
       fail("outside the take", c);
     }
-    const bool cut = c.start == 0 || c.end + 1 == take.frames;
+    if (settings.split_at_gaps && stillpoint::interpolated_frames(take, c) != 0) {
+      fail("over a gap though split at gaps", c);
+    }
+    // Split at gaps, a filled frame beside it cuts it too.
+    const auto filled = [&](std::size_t f) {
+      return settings.split_at_gaps && (take.objects[c.object].filled_at(f) ||
+                                        (c.reference && take.objects[*c.reference].filled_at(f)));
+    };
+    const bool cut =
+        c.start == 0 || c.end + 1 == take.frames || filled(c.start - 1) || filled(c.end + 1);
     if (!(c.end - c.start >= tol.min_frames || (cut && 2 * (c.end - c.start) >= tol.min_frames))) {
       fail("shorter than the minimum duration", c);
     }

@@ -176,23 +176,36 @@ TEST(DetectionWriter, ReportsSetThePlateLoadingsBesideTheFootprints) {
 
 // Sweeps both ways are a setting of every report: the JSON's parameters, a line of the text
 // header, a row of the HTML settings; forward only, the text and HTML say nothing.
-TEST(DetectionWriter, ReportsSayWhenTheSweepsRanBothWays) {
+// The settings that are off by default, each said in the JSON's parameters, a line of the
+// text's header and a row of the HTML settings when on.
+TEST(DetectionWriter, ReportsSayWhenTheSweepsRanBothWaysOrSplitAtGaps) {
+  struct Flag {
+    bool DetectionSettings::*setting;
+    const char* key;
+    const char* text;
+    const char* html;
+  };
+  const Flag flags[] = {
+      {&DetectionSettings::both_directions, "both_directions",
+       "          swept forward and backward in time\n",
+       "<tr><th>sweeps</th><td>forward and backward in time</td></tr>"},
+      {&DetectionSettings::split_at_gaps, "split_at_gaps",
+       "          split at gaps: constraints on measured frames only\n",
+       "<tr><th>gaps</th><td>split at: constraints on measured frames only</td></tr>"}};
   const Take take = markers();
   const std::vector<Constraint> constraints = {constraint(0, std::nullopt, 3, 6)};
-  for (const bool both : {false, true}) {
-    DetectionSettings settings;
-    settings.both_directions = both;
-    std::ostringstream json, text, html;
-    write_detection_json(json, take, settings, constraints, DetectionCounts{3, 0, {}});
-    write_detection_text(text, take, settings, constraints, DetectionCounts{3, 0, {}});
-    write_html_report(html, take, settings, constraints, DetectionCounts{3, 0, {}});
-    EXPECT_EQ(nlohmann::json::parse(json.str())["parameters"]["both_directions"], both);
-    EXPECT_EQ(
-        text.str().find("          swept forward and backward in time\n") != std::string::npos,
-        both);
-    EXPECT_EQ(html.str().find("<tr><th>sweeps</th><td>forward and backward in time</td></tr>") !=
-                  std::string::npos,
-              both);
+  for (const Flag& flag : flags) {
+    for (const bool on : {false, true}) {
+      DetectionSettings settings;
+      settings.*flag.setting = on;
+      std::ostringstream json, text, html;
+      write_detection_json(json, take, settings, constraints, DetectionCounts{3, 0, {}});
+      write_detection_text(text, take, settings, constraints, DetectionCounts{3, 0, {}});
+      write_html_report(html, take, settings, constraints, DetectionCounts{3, 0, {}});
+      EXPECT_EQ(nlohmann::json::parse(json.str())["parameters"][flag.key], on) << flag.key;
+      EXPECT_EQ(text.str().find(flag.text) != std::string::npos, on) << flag.key;
+      EXPECT_EQ(html.str().find(flag.html) != std::string::npos, on) << flag.key;
+    }
   }
 }
 

@@ -78,5 +78,83 @@ TEST(DetectConstraints, RaisedSpeedTolerancesDoNotDependOnTheUnit) {
   EXPECT_EQ(mm.raised_speed_tolerances[0].object, 0u);
 }
 
+// At 60 fps for 1 s: "box" exactly still, its pose filled in (as a C3D gap is) on frames
+// 20-22 and 29-31; "hand" at rest on frames 0-49, then moving, holding nothing.
+Take gappy_take() {
+  SyntheticTake t(60.0, 60);
+  const std::vector<Eigen::Vector3d> bone = {Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0.2, 0)};
+  t.add(
+      "box",
+      [](double) {
+        return pose(Eigen::Matrix3d::Identity(), {0.0, 1.0, 0.0});
+      },
+      bone);
+  Take take = t.take();
+  take.objects[0].filled.assign(60, 0);
+  for (const std::size_t f : {20, 21, 22, 29, 30, 31}) {
+    take.objects[0].filled[f] = 1;
+  }
+  return take;
+}
+
+// With split_at_gaps no constraint spans a filled frame, and a piece between two gaps needs
+// half the minimum duration, as one the take's end cuts; without, one constraint spans them.
+TEST(DetectConstraints, SplitAtGapsKeepsConstraintsToMeasuredFrames) {
+  const Take take = gappy_take();
+  DetectionSettings settings;
+  const Detection whole = detect_constraints(take, settings, 1);
+  ASSERT_EQ(whole.constraints.size(), 1u);
+  EXPECT_EQ(whole.constraints[0].start, 0u);
+  EXPECT_EQ(whole.constraints[0].end, 59u);
+  EXPECT_EQ(interpolated_frames(take, whole.constraints[0]), 6u);
+
+  settings.split_at_gaps = true;
+  const Detection split = detect_constraints(take, settings, 1);
+  std::vector<std::pair<std::size_t, std::size_t>> spans;
+  for (const Constraint& c : split.constraints) {
+    EXPECT_EQ(c.kind, ConstraintKind::rigid);
+    EXPECT_EQ(interpolated_frames(take, c), 0u);
+    spans.emplace_back(c.start, c.end);
+  }
+  // 0.15 s is 9 frames; 23-28 lasts 5, more than half of them.
+  const std::vector<std::pair<std::size_t, std::size_t>> expected = {{0, 19}, {23, 28}, {32, 59}};
+  EXPECT_EQ(spans, expected);
+  EXPECT_LT(split.elementary, whole.elementary);
+
+  // Without the gaps' allowance the middle piece would be too short: at 0.2 s (12 frames,
+  // half of them 6) it is dropped.
+  settings.min_duration = 0.2;
+  const Detection longer = detect_constraints(take, settings, 1);
+  ASSERT_EQ(longer.constraints.size(), 2u);
+  EXPECT_EQ(longer.constraints[0].end, 19u);
+  EXPECT_EQ(longer.constraints[1].start, 32u);
+}
+
+// A gap of the reference splits the constraints against it too.
+TEST(DetectConstraints, SplitAtGapsCountsTheReferencesGaps) {
+  SyntheticTake t(60.0, 60);
+  const std::vector<Eigen::Vector3d> bone = {Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0.2, 0)};
+  for (const char* name : {"a", "b"}) {
+    t.add(
+        name,
+        [](double s) {
+          return pose(Eigen::Matrix3d::Identity(), {0.5 * s, 1.0, 0.0});
+        },
+        bone);
+  }
+  Take take = t.take();
+  take.objects[1].filled.assign(60, 0);
+  take.objects[1].filled[30] = 1;
+  DetectionSettings settings;
+  settings.references = {"b"};
+  settings.objects = {"a"};
+  settings.split_at_gaps = true;
+  const Detection d = detect_constraints(take, settings, 1);
+  ASSERT_EQ(d.constraints.size(), 2u);
+  EXPECT_EQ(d.constraints[0].end, 29u);
+  EXPECT_EQ(d.constraints[1].start, 31u);
+  EXPECT_EQ(d.constraints[0].reference, std::optional<std::size_t>(1));
+}
+
 }  // namespace
 }  // namespace stillpoint

@@ -50,9 +50,10 @@ std::vector<bool> moving_by_speed(const Take& take, std::size_t p) {
 
 // Fraction of the prop's moving frames covered by hand-prop constraints; "moving" is both
 // "no constraint of the prop against the world" and moving_by_speed: the smaller fraction.
-double hand_coverage(const Take& take, const std::string& prop) {
+double hand_coverage(const Take& take, const std::string& prop,
+                     const DetectionSettings& settings = {}) {
   const std::size_t p = *find_object(take, prop);
-  const Detection d = detect_constraints(take, DetectionSettings{});
+  const Detection d = detect_constraints(take, settings);
   std::vector<bool> still(take.frames, false), held(take.frames, false);
   for (const Constraint& c : d.constraints) {
     std::vector<bool>* mark = nullptr;
@@ -266,6 +267,23 @@ TEST(Props, ViconBoxFromC3dMarkersIsHeldWheneverItMoves) {
   const double coverage = hand_coverage(take, "boite");
   std::printf("Vicon box: %.2f of its moving frames held\n", coverage);
   EXPECT_GE(coverage, 0.5);
+
+  // Some of the subject's markers were not seen on some frames: split there, no constraint
+  // holds on a filled frame, and the box is still held.
+  const auto interpolated = [&](const Detection& d) {
+    std::size_t n = 0;
+    for (const Constraint& c : d.constraints) {
+      n += interpolated_frames(take, c) > 0;
+    }
+    return n;
+  };
+  EXPECT_GT(interpolated(detect_constraints(take, DetectionSettings{})), 0u);
+  DetectionSettings split;
+  split.split_at_gaps = true;
+  EXPECT_EQ(interpolated(detect_constraints(take, split)), 0u);
+  const double split_coverage = hand_coverage(take, "boite", split);
+  std::printf("Vicon box, split at gaps: %.2f of its moving frames held\n", split_coverage);
+  EXPECT_GE(split_coverage, 0.5);
 }
 
 }  // namespace
