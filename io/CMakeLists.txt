@@ -28,7 +28,7 @@ add_library(stillpoint_io STATIC
 )
 target_link_libraries(stillpoint_io PUBLIC stillpoint_kernel PRIVATE nlohmann_json::nlohmann_json)
 # Assimp runs in a helper process, next to the stillpoint program (gltf_reader.hpp says why).
-add_executable(stillpoint-gltf gltf_helper.cpp gltf_assimp.cpp)
+add_executable(stillpoint-gltf gltf_helper.cpp gltf_assimp.cpp gltf_samplers.cpp)
 target_link_libraries(stillpoint-gltf PRIVATE stillpoint_io assimp::assimp nlohmann_json::nlohmann_json)
 set_target_properties(stillpoint-gltf PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/cli)
 target_compile_definitions(stillpoint_io PRIVATE

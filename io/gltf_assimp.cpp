@@ -1,6 +1,7 @@
 #include "io/gltf_assimp.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -26,16 +27,22 @@
 #include "io/coordinate_limit.hpp"
 #include "io/file_bytes.hpp"
 #include "io/frame_grid.hpp"
+#include "io/gltf_samplers.hpp"
 #include "io/input_error.hpp"
 #include "kernel/slerp.hpp"
 
 namespace stillpoint {
 namespace {
 
+// The samplers of a channel's translation, rotation and scale (ChannelPath order); nullptr for
+// a linear one.
+using PathSamplers = std::array<const ChannelSampler*, 3>;
+
 struct Channel {
   const aiNodeAnim* anim = nullptr;
   double ticks_per_second = 1.0;
   unsigned animation = 0;  // its index in the scene
+  PathSamplers samplers{};
 };
 
 // Whether every key of `keys` holds the value of the first.
@@ -44,11 +51,18 @@ bool constant_keys(const Key* keys, unsigned n) {
   return std::all_of(keys, keys + n, [&](const Key& k) { return k.mValue == keys[0].mValue; });
 }
 
-// Whether a channel's keys never change its node's transform.
-bool still_channel(const aiNodeAnim& a) {
+// Whether a channel's keys never change its node's transform: every path's keys the same,
+// and no cubic spline leaving them (a tangent that is not zero).
+bool still_channel(const aiNodeAnim& a, const PathSamplers& samplers) {
+  const auto flat = [](const ChannelSampler* s) {
+    const auto zero = [](const Eigen::Vector4d& v) { return v.isZero(0.0); };
+    return s == nullptr || (std::all_of(s->in_tangents.begin(), s->in_tangents.end(), zero) &&
+                            std::all_of(s->out_tangents.begin(), s->out_tangents.end(), zero));
+  };
   return constant_keys(a.mPositionKeys, a.mNumPositionKeys) &&
          constant_keys(a.mRotationKeys, a.mNumRotationKeys) &&
-         constant_keys(a.mScalingKeys, a.mNumScalingKeys);
+         constant_keys(a.mScalingKeys, a.mNumScalingKeys) &&
+         std::all_of(samplers.begin(), samplers.end(), flat);
 }
 
 double seconds(double ticks, double tps) {
@@ -143,22 +157,63 @@ Eigen::Vector3d vec(const aiVector3D& v) {
   return {v.x, v.y, v.z};
 }
 
-Eigen::Vector3d sample_vector(const aiVectorKey* keys, unsigned n, double t, double tps) {
+// The cubic Hermite spline from v0 (out-tangent b0) to v1 (in-tangent a1) over dt seconds, at
+// s in [0, 1] of the way (glTF 2.0, Appendix C, "Cubic Spline Interpolation").
+Eigen::Vector4d hermite(const Eigen::Vector4d& v0, const Eigen::Vector4d& b0,
+                        const Eigen::Vector4d& v1, const Eigen::Vector4d& a1, double s, double dt) {
+  const double s2 = s * s, s3 = s2 * s;
+  return (2 * s3 - 3 * s2 + 1) * v0 + dt * (s3 - 2 * s2 + s) * b0 + (-2 * s3 + 3 * s2) * v1 +
+         dt * (s3 - s2) * a1;
+}
+
+// A channel's value at time t (seconds) between its keys, as its sampler says: linearly
+// (nullptr), held (STEP) or along the cubic spline through the keys. `value(k)`: key k's
+// value as a 4-vector.
+template <class Key, class Value>
+Eigen::Vector4d sample(const Key* keys, unsigned n, double t, double tps,
+                       const ChannelSampler* sampler, const Value& value) {
   const std::size_t k = key_before(keys, n, t, tps);
   const double a = key_blend(keys, n, k, t, tps);
-  return a == 0.0 ? vec(keys[k].mValue)
-                  : (1 - a) * vec(keys[k].mValue) + a * vec(keys[k + 1].mValue);
+  if (a == 0.0 || (sampler != nullptr && sampler->interpolation == KeyInterpolation::step)) {
+    return value(k);
+  }
+  if (sampler != nullptr && sampler->interpolation == KeyInterpolation::cubic_spline) {
+    const double dt = seconds(keys[k + 1].mTime - keys[k].mTime, tps);
+    return hermite(value(k), sampler->out_tangents[k], value(k + 1), sampler->in_tangents[k + 1], a,
+                   dt);
+  }
+  return (1 - a) * value(k) + a * value(k + 1);
+}
+
+Eigen::Vector3d sample_vector(const aiVectorKey* keys, unsigned n, double t, double tps,
+                              const ChannelSampler* sampler) {
+  return sample(keys, n, t, tps, sampler,
+                [&](std::size_t k) {
+                  const aiVector3D& v = keys[k].mValue;
+                  return Eigen::Vector4d(v.x, v.y, v.z, 0.0);
+                })
+      .head<3>();
 }
 
 Eigen::Quaterniond quat(const aiQuaternion& q) {
   return {q.w, q.x, q.y, q.z};
 }
 
-Eigen::Quaterniond sample_rotation(const aiQuatKey* keys, unsigned n, double t, double tps) {
-  const std::size_t k = key_before(keys, n, t, tps);
-  const double a = key_blend(keys, n, k, t, tps);
-  const Eigen::Quaterniond q0 = quat(keys[k].mValue).normalized();
-  return a == 0.0 ? q0 : slerp(q0, quat(keys[k + 1].mValue).normalized(), a);
+// Linear rotation keys are slerped (glTF 2.0, "Animation samplers"); a cubic spline's
+// components are interpolated and the result normalised.
+Eigen::Quaterniond sample_rotation(const aiQuatKey* keys, unsigned n, double t, double tps,
+                                   const ChannelSampler* sampler) {
+  if (sampler == nullptr) {
+    const std::size_t k = key_before(keys, n, t, tps);
+    const double a = key_blend(keys, n, k, t, tps);
+    const Eigen::Quaterniond q0 = quat(keys[k].mValue).normalized();
+    return a == 0.0 ? q0 : slerp(q0, quat(keys[k + 1].mValue).normalized(), a);
+  }
+  const Eigen::Vector4d q = sample(keys, n, t, tps, sampler, [&](std::size_t k) {
+    const aiQuaternion& v = keys[k].mValue;
+    return Eigen::Vector4d(v.x, v.y, v.z, v.w);  // glTF's order
+  });
+  return Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized();
 }
 
 Eigen::Matrix4d matrix(const aiMatrix4x4& m) {
@@ -269,65 +324,15 @@ unsigned clip_index(const std::vector<Clip>& clips, const std::string& clip,
                        ") of one of its animations: " + names);
 }
 
-// The JSON of a glTF file: a .gltf file's text, a .glb file's first chunk; empty when the
-// bytes are neither.
-std::string gltf_json(const std::string& bytes) {
-  const auto u32 = [&](std::size_t at) {
-    std::uint32_t v = 0;
-    std::memcpy(&v, bytes.data() + at, sizeof v);  // glTF is little-endian, as x86
-    return v;
-  };
-  if (bytes.compare(0, 4, "glTF") != 0) {
-    return bytes;
-  }
-  if (bytes.size() < 20 || u32(16) != 0x4E4F534Au) {  // "JSON"
-    return {};
-  }
-  return bytes.substr(20, std::min<std::size_t>(u32(12), bytes.size() - 20));
-}
-
-// How many nodes have each name.
-std::map<std::string, std::size_t> name_counts(const std::vector<aiNode*>& nodes) {
-  std::map<std::string, std::size_t> named;
-  for (const aiNode* n : nodes) {
-    ++named[n->mName.C_Str()];
-  }
-  return named;
-}
-
-// Node names that several nodes share, keyed by an animation (two rigs with the same bone
-// names): Assimp hands a glTF animation's keys on by node name, though the file's channels
-// target nodes by index (glTF 2.0, "animations"). From the file's own JSON, a channel of a
-// shared name whose animation targets a single node of that name is that node's: the node
-// gets a name of its own ("WRIST" + '\x1f' + its index in the file) and so does the channel.
-// Returns the names given, each with the node's own; empty when nothing was renamed: an FBX
-// file, no shared name keyed, or a file whose nodes, scenes or animations do not match
-// Assimp's (the shared names are then refused where channels are read). `ai_nodes`: the
-// scene's nodes depth-first, children in order.
-std::map<std::string, std::string> give_keyed_nodes_names_of_their_own(
-    aiScene& scene, const std::vector<aiNode*>& ai_nodes, const std::string& path, bool fbx) {
-  if (fbx || ai_nodes.size() > 100000) {
-    return {};
-  }
-  const std::map<std::string, std::size_t> named = name_counts(ai_nodes);
-  const auto shared = [&](const std::string& name) {
-    const auto it = named.find(name);
-    return it != named.end() && it->second > 1;
-  };
-  bool keyed_shared = false;
-  for (unsigned a = 0; a < scene.mNumAnimations; ++a) {
-    for (unsigned c = 0; c < scene.mAnimations[a]->mNumChannels; ++c) {
-      keyed_shared = keyed_shared || shared(scene.mAnimations[a]->mChannels[c]->mNodeName.C_Str());
-    }
-  }
-  if (!keyed_shared) {
-    return {};
-  }
-  const nlohmann::json j =
-      nlohmann::json::parse(gltf_json(file_bytes(path, "a glTF file")), nullptr, false);
+// The aiNode of each of a glTF file's nodes (its JSON `j`), by index: Assimp's nodes
+// `ai_nodes` (depth-first, children in order) are the file's scene's roots and the nodes
+// below them in that order, under a root of Assimp's own when there are several, each with the
+// file's name when it has one. nullptr for a node outside the scene; empty when the file's
+// nodes do not match Assimp's.
+std::vector<aiNode*> assimp_nodes_of(const nlohmann::json& j,
+                                     const std::vector<aiNode*>& ai_nodes) {
   if (!j.is_object() || !j.contains("nodes") || !j["nodes"].is_array() || !j.contains("scenes") ||
-      !j["scenes"].is_array() || !j.contains("animations") || !j["animations"].is_array() ||
-      j["animations"].size() != scene.mNumAnimations) {
+      !j["scenes"].is_array() || ai_nodes.size() > 100000) {
     return {};
   }
   const nlohmann::json& nodes = j["nodes"];
@@ -392,6 +397,59 @@ std::map<std::string, std::string> give_keyed_nodes_names_of_their_own(
     }
     ai_of[order[k]] = ai;
   }
+  return ai_of;
+}
+
+// How many nodes have each name.
+std::map<std::string, std::size_t> name_counts(const std::vector<aiNode*>& nodes) {
+  std::map<std::string, std::size_t> named;
+  for (const aiNode* n : nodes) {
+    ++named[n->mName.C_Str()];
+  }
+  return named;
+}
+
+// Node names that several nodes share, keyed by an animation (two rigs with the same bone
+// names): Assimp hands a glTF animation's keys on by node name, though the file's channels
+// target nodes by index (glTF 2.0, "animations"). From the file's own JSON, a channel of a
+// shared name whose animation targets a single node of that name is that node's: the node
+// gets a name of its own ("WRIST" + '\x1f' + its index in the file) and so does the channel.
+// Returns the names given, each with the node's own; empty when nothing was renamed: an FBX
+// file, no shared name keyed, or a file whose nodes, scenes or animations do not match
+// Assimp's (the shared names are then refused where channels are read). `ai_nodes`: the
+// scene's nodes depth-first, children in order; `j` the file's JSON and `ai_of` its nodes'
+// aiNodes (assimp_nodes_of), empty for an FBX file.
+std::map<std::string, std::string> give_keyed_nodes_names_of_their_own(
+    aiScene& scene, const std::vector<aiNode*>& ai_nodes, const nlohmann::json& j,
+    const std::vector<aiNode*>& ai_of) {
+  if (ai_of.empty()) {
+    return {};
+  }
+  const std::map<std::string, std::size_t> named = name_counts(ai_nodes);
+  const auto shared = [&](const std::string& name) {
+    const auto it = named.find(name);
+    return it != named.end() && it->second > 1;
+  };
+  bool keyed_shared = false;
+  for (unsigned a = 0; a < scene.mNumAnimations; ++a) {
+    for (unsigned c = 0; c < scene.mAnimations[a]->mNumChannels; ++c) {
+      keyed_shared = keyed_shared || shared(scene.mAnimations[a]->mChannels[c]->mNodeName.C_Str());
+    }
+  }
+  if (!keyed_shared) {
+    return {};
+  }
+  if (!j.contains("animations") || !j["animations"].is_array() ||
+      j["animations"].size() != scene.mNumAnimations) {
+    return {};
+  }
+  const nlohmann::json& nodes = j["nodes"];
+  const auto index = [&](const nlohmann::json& v) -> std::optional<std::size_t> {
+    if (!v.is_number_unsigned() || v.get<std::size_t>() >= nodes.size()) {
+      return std::nullopt;
+    }
+    return v.get<std::size_t>();
+  };
   std::map<std::string, std::string> given;
   for (unsigned a = 0; a < scene.mNumAnimations; ++a) {
     std::vector<std::size_t> targets;
@@ -434,6 +492,69 @@ std::map<std::string, std::string> give_keyed_nodes_names_of_their_own(
   return given;
 }
 
+// The sampler of each path of each channel that is not linear (`shapes`, by the file's
+// animation and node indices), by Assimp's channel: the channel of the node's aiNode (`ai_of`)
+// or, when the file's nodes do not match Assimp's, of the node's name when no other node has
+// it. Throws InputError when the channel cannot be told, or its keys are not the sampler's.
+std::map<const aiNodeAnim*, PathSamplers> channel_samplers(
+    const aiScene& scene, const std::map<ChannelTarget, ChannelSampler>& shapes,
+    const nlohmann::json& j, const std::vector<aiNode*>& ai_of, const std::string& path) {
+  std::map<const aiNodeAnim*, PathSamplers> out;
+  if (shapes.empty()) {
+    return out;
+  }
+  const nlohmann::json* nodes =
+      j.is_object() && j.contains("nodes") && j["nodes"].is_array() ? &j["nodes"] : nullptr;
+  // The file's name of node i; empty when it has none.
+  const auto file_name = [&](std::size_t i) {
+    return nodes != nullptr && i < nodes->size() && (*nodes)[i].is_object() &&
+                   (*nodes)[i].contains("name") && (*nodes)[i]["name"].is_string()
+               ? (*nodes)[i]["name"].get<std::string>()
+               : std::string();
+  };
+  std::map<std::string, std::size_t> file_names;
+  for (std::size_t i = 0; nodes != nullptr && i < nodes->size(); ++i) {
+    ++file_names[file_name(i)];
+  }
+  for (const auto& [target, shape] : shapes) {
+    const auto [a, i, channel_path] = target;
+    const std::string what = "animation " + std::to_string(a + 1) + "'s channel of node " +
+                             std::to_string(i) + ", not linear,";
+    std::string name;
+    if (i < ai_of.size() && ai_of[i] != nullptr) {
+      name = ai_of[i]->mName.C_Str();
+    } else if (!file_name(i).empty() && file_names[file_name(i)] == 1) {
+      name = file_name(i);
+    }
+    const aiNodeAnim* channel = nullptr;
+    std::size_t found = 0;
+    for (unsigned c = 0;
+         !name.empty() && a < scene.mNumAnimations && c < scene.mAnimations[a]->mNumChannels; ++c) {
+      if (name == scene.mAnimations[a]->mChannels[c]->mNodeName.C_Str()) {
+        channel = scene.mAnimations[a]->mChannels[c];
+        ++found;
+      }
+    }
+    if (found != 1) {
+      throw InputError(path, 0,
+                       what +
+                           " is not one of the channels Assimp read, expected its keys "
+                           "tied to the node");
+    }
+    const unsigned keys = channel_path == ChannelPath::translation ? channel->mNumPositionKeys
+                          : channel_path == ChannelPath::rotation  ? channel->mNumRotationKeys
+                                                                   : channel->mNumScalingKeys;
+    if (shape.interpolation == KeyInterpolation::cubic_spline && shape.in_tangents.size() != keys) {
+      throw InputError(path, 0,
+                       what + " has " + std::to_string(shape.in_tangents.size()) +
+                           " tangents for " + std::to_string(keys) +
+                           " keys, expected a pair per key");
+    }
+    out[channel][static_cast<std::size_t>(channel_path)] = &shape;
+  }
+  return out;
+}
+
 }  // namespace
 
 GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
@@ -463,9 +584,27 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
       stack.emplace_back(n->mChildren[c], static_cast<int>(nodes.size() - 1));
     }
   }
+  // A glTF file's own JSON, for what Assimp does not hand on.
+  std::string bytes;
+  nlohmann::json file_json;
+  std::vector<aiNode*> ai_of;
+  if (!fbx) {
+    bytes = file_bytes(path, "a glTF file");
+    file_json = nlohmann::json::parse(gltf_parts(bytes).json, nullptr, false);
+    ai_of = assimp_nodes_of(file_json, nodes);
+  }
   // A node's name as the file gives it (objects, bones, cameras and lights by it).
   const std::map<std::string, std::string> own_names =
-      give_keyed_nodes_names_of_their_own(*owned, nodes, path, fbx);
+      give_keyed_nodes_names_of_their_own(*owned, nodes, file_json, ai_of);
+  // The channels that are not linear, and the samplers of their paths.
+  const std::map<ChannelTarget, ChannelSampler> shapes =
+      fbx ? std::map<ChannelTarget, ChannelSampler>{} : non_linear_channels(bytes, path);
+  const std::map<const aiNodeAnim*, PathSamplers> samplers =
+      channel_samplers(*scene, shapes, file_json, ai_of, path);
+  const auto samplers_of = [&](const aiNodeAnim* channel) {
+    const auto it = samplers.find(channel);
+    return it == samplers.end() ? PathSamplers{} : it->second;
+  };
   const auto own_name = [&](const std::string& name) -> const std::string& {
     const auto it = own_names.find(name);
     return it == own_names.end() ? name : it->second;
@@ -483,7 +622,7 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
     for (unsigned c = 0; c < anim->mNumChannels; ++c) {
       const std::string node = fbx_chain_node(anim->mChannels[c]->mNodeName.C_Str());
       keys[a].insert(node);
-      if (!still_channel(*anim->mChannels[c])) {
+      if (!still_channel(*anim->mChannels[c], samplers_of(anim->mChannels[c]))) {
         moves[a].insert(node);
       }
     }
@@ -519,7 +658,7 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
     for (unsigned c = 0; c < anim->mNumChannels; ++c) {
       const aiNodeAnim* ch = anim->mChannels[c];
       check_keys(*ch, own_name(ch->mNodeName.C_Str()), path);
-      channels[ch->mNodeName.C_Str()] = {ch, tps, a};
+      channels[ch->mNodeName.C_Str()] = {ch, tps, a, samplers_of(ch)};
       append_key_times(ch->mPositionKeys, ch->mNumPositionKeys, tps, key_times);
       append_key_times(ch->mRotationKeys, ch->mNumRotationKeys, tps, key_times);
       append_key_times(ch->mScalingKeys, ch->mNumScalingKeys, tps, key_times);
@@ -709,15 +848,33 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
         aiVector3D ps, pp;
         aiQuaternion pr;
         nodes[i]->mTransformation.Decompose(ps, pr, pp);
+        const PathSamplers& by = ch->second.samplers;
         const Eigen::Vector3d pos =
-            a->mNumPositionKeys ? sample_vector(a->mPositionKeys, a->mNumPositionKeys, t, tps)
-                                : vec(pp);
+            a->mNumPositionKeys
+                ? sample_vector(a->mPositionKeys, a->mNumPositionKeys, t, tps, by[0])
+                : vec(pp);
         const Eigen::Quaterniond rot =
-            a->mNumRotationKeys ? sample_rotation(a->mRotationKeys, a->mNumRotationKeys, t, tps)
-                                : quat(pr);
-        const Eigen::Vector3d scl = a->mNumScalingKeys
-                                        ? sample_vector(a->mScalingKeys, a->mNumScalingKeys, t, tps)
-                                        : vec(ps);
+            a->mNumRotationKeys
+                ? sample_rotation(a->mRotationKeys, a->mNumRotationKeys, t, tps, by[1])
+                : quat(pr);
+        const Eigen::Vector3d scl =
+            a->mNumScalingKeys ? sample_vector(a->mScalingKeys, a->mNumScalingKeys, t, tps, by[2])
+                               : vec(ps);
+        // Keys are bounded and unit quaternions (check_keys), so are their mixes; a cubic
+        // spline can leave them between keys.
+        if (by[0] != nullptr && !(pos.cwiseAbs().maxCoeff() <= kMaxCoordinate)) {
+          throw InputError(path, 0,
+                           "node " + quote_bytes(own_name(nodes[i]->mName.C_Str())) +
+                               ": its translation's cubic spline goes beyond " +
+                               kMaxCoordinateText +
+                               " between keys, expected coordinates within it");
+        }
+        if (by[1] != nullptr && !(rot.norm() > 0.5)) {
+          throw InputError(path, 0,
+                           "node " + quote_bytes(own_name(nodes[i]->mName.C_Str())) +
+                               ": its rotation's cubic spline passes through zero between keys, "
+                               "expected a unit quaternion");
+        }
         local = trs(pos, rot, scl);
       }
       world[i] = node_parent[i] < 0

@@ -11,7 +11,9 @@
 // glTF stores keys as 32-bit floats; they are widened to double as read and every later step
 // (interpolation, forward kinematics) is in double. Frame times come from the file: the
 // frames are the regular grid on which every key lies (the smallest key spacing; a channel
-// may skip frames, which are then interpolated), at the keys' own times.
+// may skip frames, which are then filled as its sampler says: linearly, a rotation by slerp,
+// held for STEP, along the cubic spline of the file's tangents for CUBICSPLINE; glTF 2.0,
+// "Animation samplers"), at the keys' own times.
 // Units: glTF's are metres; an FBX file's are its UnitScaleFactor centimetres (FBX's own
 // convention; 1 when the file gives none), positions kept in them. Node scales are factored
 // out of the poses: positions stay in those units and the zones are scaled with their nodes.

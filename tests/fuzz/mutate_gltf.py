@@ -3,7 +3,7 @@
 
 glTF and FBX are read by Assimp in a helper process, outside libFuzzer's reach. This writes a
 valid glTF of three nodes (an arm and its hand with a mesh, a ball; translation, rotation and
-scale keys in one base64 buffer), changes one to three things in it at random (a value set to
+scale keys in one base64 buffer, the ball's translation a cubic spline keyed on every other frame), changes one to three things in it at random (a value set to
 a number or type it should not have, a key deleted, a list item repeated, a node's name given
 to another node, bytes of the buffer
 replaced, or floats of it: NaN and infinity among them), and runs `stillpoint detect` on it, plain and with
@@ -44,6 +44,9 @@ def valid_take():
         floats([v for i in range(n) for v in (0.0, 0.0, 0.1 * i, 1.0)]),  # rotations
         floats([1.0] * (3 * n)),                                           # scales
         floats([0, 0, 0, 1, 0, 0, 0, 1, 0]),                               # the triangle
+        floats([v for i in range(0, n, 2)                                  # cubic translations
+                for v in (3.0, 0.0, 0.0, 0.1 * i, 0.2, 0.0, 3.0, 0.0, 0.5)]),
+        floats(times[::2]),                                                # on every other frame
     ]
     views, offset = [], 0
     for p in parts:
@@ -67,16 +70,21 @@ def valid_take():
             {"bufferView": 2, "componentType": 5126, "count": n, "type": "VEC4"},
             {"bufferView": 3, "componentType": 5126, "count": n, "type": "VEC3"},
             {"bufferView": 4, "componentType": 5126, "count": 3, "type": "VEC3",
-             "min": [0, 0, 0], "max": [1, 1, 0]}],
+             "min": [0, 0, 0], "max": [1, 1, 0]},
+            {"bufferView": 5, "componentType": 5126, "count": 3 * len(times[::2]),
+             "type": "VEC3"},
+            {"bufferView": 6, "componentType": 5126, "count": len(times[::2]), "type": "SCALAR",
+             "min": [0], "max": [times[::2][-1]]}],
         "animations": [{
             "name": "a",
             "channels": [{"sampler": 0, "target": {"node": 0, "path": "translation"}},
                          {"sampler": 1, "target": {"node": 1, "path": "rotation"}},
                          {"sampler": 2, "target": {"node": 2, "path": "scale"}},
-                         {"sampler": 0, "target": {"node": 2, "path": "translation"}}],
+                         {"sampler": 3, "target": {"node": 2, "path": "translation"}}],
             "samplers": [{"input": 0, "output": 1, "interpolation": "LINEAR"},
                          {"input": 0, "output": 2, "interpolation": "LINEAR"},
-                         {"input": 0, "output": 3, "interpolation": "STEP"}]}],
+                         {"input": 0, "output": 3, "interpolation": "STEP"},
+                         {"input": 6, "output": 5, "interpolation": "CUBICSPLINE"}]}],
     }
 
 

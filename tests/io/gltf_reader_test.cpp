@@ -57,6 +57,10 @@ struct KeyedChannel {
   std::vector<float> times;
   std::vector<float> xs;
   std::string path = "translation";
+  std::string interpolation = "LINEAR";
+  // When given, the output values themselves in place of xs: 3 (4 for a rotation) numbers a
+  // value, three values a key for CUBICSPLINE (in-tangent, value, out-tangent).
+  std::vector<float> values = {};
 };
 
 // `boxes` nodes, "Box" (one) or "Box0", "Box1", ..., and `animations`, in one buffer: each
@@ -70,7 +74,8 @@ std::string keyed_gltf(int boxes, const std::vector<KeyedChannel>& animations) {
     const std::string count = std::to_string(k.times.size());
     data.insert(data.end(), k.times.begin(), k.times.end());
     const bool rotation = k.path == "rotation";
-    for (const float x : k.xs) {
+    data.insert(data.end(), k.values.begin(), k.values.end());
+    for (const float x : k.values.empty() ? k.xs : std::vector<float>{}) {
       if (rotation) {
         data.insert(data.end(), {0.0f, 0.0f, 0.0f, x});
       } else if (k.path == "scale") {
@@ -83,12 +88,16 @@ std::string keyed_gltf(int boxes, const std::vector<KeyedChannel>& animations) {
     views += sep + R"({"buffer":0,"byteOffset":)" + std::to_string(offset) + R"(,"byteLength":)" +
              std::to_string(k.times.size() * 4) + R"(},{"buffer":0,"byteOffset":)" +
              std::to_string(offset + k.times.size() * 4) + R"(,"byteLength":)" +
-             std::to_string(k.xs.size() * (rotation ? 16 : 12)) + "}";
+             std::to_string(k.values.empty() ? k.xs.size() * (rotation ? 16 : 12)
+                                             : k.values.size() * 4) +
+             "}";
+    const std::string output_count =
+        k.values.empty() ? count : std::to_string(k.values.size() / (rotation ? 4 : 3));
     const std::string input = std::to_string(2 * a), output = std::to_string(2 * a + 1);
     accessors += sep + R"({"bufferView":)" + input + R"(,"componentType":5126,"count":)" + count +
                  R"(,"type":"SCALAR","min":[)" + std::to_string(k.times.front()) + R"(],"max":[)" +
                  std::to_string(k.times.back()) + R"(]},{"bufferView":)" + output +
-                 R"(,"componentType":5126,"count":)" + count + R"(,"type":")" +
+                 R"(,"componentType":5126,"count":)" + output_count + R"(,"type":")" +
                  (rotation ? "VEC4" : "VEC3") + R"("})";
     std::string channels;
     for (std::size_t n = 0; n < k.nodes.size(); ++n) {
@@ -97,7 +106,7 @@ std::string keyed_gltf(int boxes, const std::vector<KeyedChannel>& animations) {
     }
     anims += sep + "{" + (k.name.empty() ? std::string() : R"("name":")" + k.name + R"(",)") +
              R"("channels":[)" + channels + R"(],"samplers":[{"input":)" + input + R"(,"output":)" +
-             output + R"(,"interpolation":"LINEAR"}]})";
+             output + R"(,"interpolation":")" + k.interpolation + R"("}]})";
   }
   std::string scene_nodes, nodes;
   for (int k = 0; k < boxes; ++k) {
@@ -201,6 +210,102 @@ TEST(GltfReader, SkippedKeysAreFramesOfTheKeysGrid) {
   for (std::size_t k = 0; k < 5; ++k) {
     EXPECT_NEAR(take.objects[0].world[k].translation.x(), xs[k], 1e-5) << k;
   }
+}
+
+// Two boxes at 24 fps: Box1 keyed on every frame 0-4 (the grid), Box0 by `sparse` on frames 0
+// and 4 only, so that frames 1-3 are Box0's sampler's to fill.
+std::string sparse_and_dense_gltf(KeyedChannel sparse) {
+  sparse.nodes = {0};
+  sparse.times = {0.0f, 4.0f / 24};
+  const std::vector<float> grid = {0.0f, 1.0f / 24, 2.0f / 24, 3.0f / 24, 4.0f / 24};
+  return keyed_gltf(2, {sparse, {"", {1}, grid, {0, 1, 2, 3, 4}}});
+}
+
+// STEP holds a key's value until the next key (glTF 2.0, "Animation samplers").
+TEST(GltfReader, StepKeysHoldUntilTheNextKey) {
+  KeyedChannel step;
+  step.xs = {0, 4};
+  step.interpolation = "STEP";
+  const test::TempFile f(sparse_and_dense_gltf(step), "step.gltf");
+  const GltfTake take = read_gltf(f.path(), 0);
+  ASSERT_EQ(take.frames, 5u);
+  ASSERT_EQ(take.objects.size(), 2u);
+  const double xs[] = {0, 0, 0, 0, 4};
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_EQ(take.objects[0].world[k].translation.x(), xs[k]) << k;
+    EXPECT_NEAR(take.objects[1].world[k].translation.x(), static_cast<double>(k), 1e-6) << k;
+  }
+}
+
+// CUBICSPLINE follows the Hermite curve of the keys' values and tangents (glTF 2.0,
+// Appendix C), not a straight line between the values.
+TEST(GltfReader, CubicSplineKeysFollowTheirTangents) {
+  // x from 0, leaving at 48 units/s, to 4, arriving at rest: over dt = 4/24 s, at s of the
+  // way, x = dt 48 (s^3 - 2 s^2 + s) + 4 (3 s^2 - 2 s^3).
+  KeyedChannel cubic;
+  cubic.interpolation = "CUBICSPLINE";
+  cubic.values = {0, 0, 0, 0, 0, 0, 48, 0, 0,   // key 0: in-tangent, value, out-tangent
+                  0, 0, 0, 4, 0, 0, 0,  0, 0};  // key 1
+  const test::TempFile f(sparse_and_dense_gltf(cubic), "cubic.gltf");
+  const GltfTake take = read_gltf(f.path(), 0);
+  ASSERT_EQ(take.frames, 5u);
+  for (std::size_t k = 0; k < 5; ++k) {
+    const double s = static_cast<double>(k) / 4.0;
+    const double x = 4.0 / 24 * 48 * (s * s * s - 2 * s * s + s) + 4 * (3 * s * s - 2 * s * s * s);
+    EXPECT_NEAR(take.objects[0].world[k].translation.x(), x, 1e-6) << k;
+  }
+  EXPECT_GT(take.objects[0].world[1].translation.x(), 1.5);  // a line would be at 1
+
+  // A rotation's components follow the curve and are normalised: from the identity to 90
+  // degrees about z, both at rest, a quarter of the way is 13.2 degrees (slerp: 22.5).
+  KeyedChannel turn;
+  turn.path = "rotation";
+  turn.interpolation = "CUBICSPLINE";
+  const float c = std::sqrt(0.5f);
+  turn.values = {0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0,   // key 0: the identity (x, y, z, w)
+                 0, 0, 0, 0, 0, 0, c, c, 0, 0, 0, 0};  // key 1: 90 degrees about z
+  const test::TempFile g(sparse_and_dense_gltf(turn), "turn.gltf");
+  const GltfTake turned = read_gltf(g.path(), 0);
+  ASSERT_EQ(turned.frames, 5u);
+  for (std::size_t k = 0; k < 5; ++k) {
+    const double s = static_cast<double>(k) / 4.0;
+    const double h01 = 3 * s * s - 2 * s * s * s;
+    const double z = h01 * c, w = (1 - h01) + h01 * c;
+    const double expected = 2 * std::atan2(z, w);
+    const Eigen::AngleAxisd r(turned.objects[0].world[k].rotation);
+    EXPECT_NEAR(r.angle() * (r.axis().z() < 0 ? -1 : 1), expected, 1e-6) << k;
+  }
+  EXPECT_NEAR(Eigen::AngleAxisd(turned.objects[0].world[1].rotation).angle() * 180 / M_PI, 13.21,
+              0.01);
+}
+
+// A sampler that cannot be read is an error naming it, not a guess.
+TEST(GltfReader, SamplersThatCannotBeReadAreAnError) {
+  KeyedChannel smooth;
+  smooth.xs = {0, 4};
+  smooth.interpolation = "SMOOTH";
+  const test::TempFile f(sparse_and_dense_gltf(smooth), "smooth.gltf");
+  EXPECT_EQ(read_error(f.path()),
+            f.path() +
+                ": animation 1 channel 1's interpolation is 'SMOOTH', expected LINEAR, "
+                "STEP or CUBICSPLINE");
+  KeyedChannel short_cubic;
+  short_cubic.interpolation = "CUBICSPLINE";
+  short_cubic.values = {0, 0, 0, 0, 0, 0, 4, 0, 0, 0, 0, 0};  // four values for two keys
+  const test::TempFile g(sparse_and_dense_gltf(short_cubic), "short.gltf");
+  EXPECT_EQ(read_error(g.path()),
+            g.path() +
+                ": animation 1 sampler 1 is CUBICSPLINE with 2 keys and 4 output values, "
+                "expected three per key (in-tangent, value, out-tangent)");
+  KeyedChannel nan_tangent;
+  nan_tangent.interpolation = "CUBICSPLINE";
+  nan_tangent.values = {0, 0, 0, 0, 0, 0, std::numeric_limits<float>::quiet_NaN(), 0, 0, 0, 0, 0,
+                        4, 0, 0, 0, 0, 0};
+  const test::TempFile h(sparse_and_dense_gltf(nan_tangent), "nan.gltf");
+  EXPECT_EQ(read_error(h.path()),
+            h.path() +
+                ": animation 1 sampler 1's tangents of key 1 are not finite or beyond 1e12 "
+                "(file units), expected finite tangents within it");
 }
 
 TEST(GltfReader, KeysOffAnyFrameGridAreAnError) {
