@@ -245,14 +245,18 @@ std::vector<Constraint> reduce_pair(const std::vector<RigidTransform>& poses, co
   const std::size_t n = poses.size();
   const ReversedFit reversed(fit, n);
   // The windows of a sweep forward and, with both_directions, those of a sweep backward,
-  // mapped back (long_enough is the same either way: it asks for either end of the take).
-  // may_start_backward(f) is may_start for frame f of the reversed take.
+  // mapped back. may_start_backward(f) is may_start for frame f of the reversed take, and
+  // long_enough_backward(s, e) long_enough for its frames s to e (a gap beside them is beside
+  // the frames they are).
+  const auto long_enough_backward = [&](std::size_t s, std::size_t e) {
+    return long_enough(n - 1 - e, n - 1 - s);
+  };
   const auto windows = [&](ConstraintKind kind, std::size_t first, std::size_t last,
                            const auto& may_start, const auto& may_start_backward) {
     std::vector<Window> w = sweep(fit, kind, first, last, long_enough, may_start);
     if (tol.both_directions) {
-      for (const Window& b :
-           sweep(reversed, kind, n - 1 - last, n - 1 - first, long_enough, may_start_backward)) {
+      for (const Window& b : sweep(reversed, kind, n - 1 - last, n - 1 - first,
+                                   long_enough_backward, may_start_backward)) {
         w.push_back({n - 1 - b.e, n - 1 - b.s});
       }
     }

@@ -203,6 +203,22 @@ TEST(RealTakeInvariance, BothWaysTheTakePlayedBackwardGivesTheSameConstraints) {
   EXPECT_GE(a.constraints.size(), fa.constraints.size());
 }
 
+// Split at gaps, the gaps of the take played backward are the same frames, mirrored: both ways,
+// the same constraints (the shared Vicon take, nine markers with gaps).
+TEST(RealTakeInvariance, BothWaysAndSplitAtGapsTheTakePlayedBackwardGivesTheSameConstraints) {
+  STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
+  const Take take = load_take({dir + "/ezc3d_vicon_box_and_right_arm.c3d"});
+  DetectionSettings settings;
+  settings.both_directions = true;
+  settings.split_at_gaps = true;
+  const Detection a = detect_constraints(take, settings);
+  const Detection b = detect_constraints(played_backward(take), settings);
+  EXPECT_EQ(intervals(a, take.frames, false), intervals(b, take.frames, true));
+  for (const Constraint& c : a.constraints) {
+    EXPECT_EQ(interpolated_frames(take, c), 0u);
+  }
+}
+
 TEST(RealTakeInvariance, FrameRateKeepsFootCoverageOfTheBundledTake) {
   expect_frame_rate_keeps_foot_coverage(load_take({test::bundled_take()}));
 }
