@@ -119,6 +119,30 @@ void timeline(std::ostream& out, const Take& take, const std::vector<Constraint>
       out << escape(name);
     }
     out << "</text>\n";
+    // The frames filled in for the row's object or reference (C3D gaps), under its
+    // constraints: where --split-at-gaps ends them, and where the others count them.
+    const Object& object = take.objects[rows[r].first];
+    const Object* reference = rows[r].second ? &take.objects[*rows[r].second] : nullptr;
+    const auto filled = [&](std::size_t f) {
+      return object.filled_at(f) || (reference != nullptr && reference->filled_at(f));
+    };
+    for (std::size_t f = 0; f < take.frames; ++f) {
+      if (!filled(f)) {
+        continue;
+      }
+      std::size_t last = f;
+      while (last + 1 < take.frames && filled(last + 1)) {
+        ++last;
+      }
+      out << "<rect class=\"gap\" x=\"" << num(label + static_cast<double>(f) * x_per_frame, 6)
+          << "\" y=\"" << y << "\" width=\""
+          << num(std::max(1.0, static_cast<double>(last - f) * x_per_frame), 6) << "\" height=\""
+          << row_h << "\"><title>"
+          << (f == last ? "frame " + std::to_string(f)
+                        : "frames " + std::to_string(f) + '-' + std::to_string(last))
+          << " filled in, not measured</title></rect>\n";
+      f = last;
+    }
     for (const Constraint& c : cs) {
       if (c.object != rows[r].first || c.reference != rows[r].second) {
         continue;
@@ -294,7 +318,7 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
          "stroke-dasharray:4 3}"
          ".k-height{background:#2d3748}.k-speed{background:#e53e3e}.k-band{background:#bee3f8}"
          ".k-strike{background:#2f855a}.k-off{background:#805ad5}.plate{fill:#dd6b20}"
-         ".k-plate{background:#dd6b20}"
+         ".k-plate{background:#dd6b20}.gap{fill:#cbd5e0}.k-gap{background:#cbd5e0}"
          "\n</style></head>\n<body>\n"
       << "<h1>stillpoint: " << escape(title) << "</h1>\n";
   out << "<h2>Take and settings</h2>\n<table id=\"settings\">\n"
@@ -394,7 +418,12 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
       << colour(ConstraintKind::rigid)
       << "\"></span>rigid<span style=\"background:" << colour(ConstraintKind::line)
       << "\"></span>line<span style=\"background:" << colour(ConstraintKind::point)
-      << "\"></span>point</p>\n";
+      << "\"></span>point"
+      << (std::any_of(take.objects.begin(), take.objects.end(),
+                      [](const Object& o) { return o.filled_frames() > 0; })
+              ? "<span class=\"k-gap\"></span>filled in, not measured (a marker not seen)"
+              : "")
+      << "</p>\n";
   timeline(out, take, constraints);
   out << "<h2>Top view of the world constraints</h2>\n";
   top_view(out, take, constraints);

@@ -324,6 +324,26 @@ TEST(DetectionWriter, TextCsvAndHtmlCountTheInterpolatedFramesToo) {
   EXPECT_EQ(second.substr(second.rfind(',') + 1), "0");
   write_html_report(html, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
   EXPECT_NE(html.str().find(", 3 frames interpolated"), std::string::npos);
+  // The timeline shades the filled frames of each row's object or reference: frames 2-3
+  // (the hand) and 7 (the box) on hand / box, 7 on box / world; the key says what they are.
+  const std::string h = html.str();
+  std::size_t gaps = 0;
+  for (std::size_t at = h.find("<rect class=\"gap\""); at != std::string::npos;
+       at = h.find("<rect class=\"gap\"", at + 1)) {
+    ++gaps;
+  }
+  EXPECT_EQ(gaps, 3u);
+  EXPECT_NE(h.find("<title>frames 2-3 filled in, not measured</title>"), std::string::npos);
+  EXPECT_NE(h.find("<title>frame 7 filled in, not measured</title>"), std::string::npos);
+  EXPECT_NE(h.find("<span class=\"k-gap\"></span>filled in"), std::string::npos);
+  std::ostringstream measured;
+  Take seen = markers();
+  for (Object& o : seen.objects) {
+    o.filled.clear();
+  }
+  write_html_report(measured, seen, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
+  EXPECT_EQ(measured.str().find("class=\"gap\""), std::string::npos);
+  EXPECT_EQ(measured.str().find("k-gap\">"), std::string::npos);
 }
 
 // A file of several clips: every report says which were read, so that none is left out
