@@ -279,6 +279,44 @@ TEST(GltfReader, CubicSplineKeysFollowTheirTangents) {
               0.01);
 }
 
+// A node keyed to the same value on every key is still, and one without a mesh or a bone above
+// animated nodes is a container (an armature object), no object; but a cubic spline with
+// tangents leaves its keys between them, so such a node moves and is an object.
+TEST(GltfReader, ANodeKeyedConstantAlongACubicSplineWithTangentsMoves) {
+  for (const float tangent : {0.0f, 24.0f}) {
+    KeyedChannel rig;
+    rig.interpolation = "CUBICSPLINE";
+    rig.values = {0,       0, 0, 0, 0, 0, tangent, 0, 0,   // key 0: at 0, leaving at `tangent`
+                  tangent, 0, 0, 0, 0, 0, 0,       0, 0};  // key 1: back at 0
+    // Box0 (the rig) holds Box1 (keyed on every frame).
+    std::string text = sparse_and_dense_gltf(rig);
+    const std::string roots = R"("scenes":[{"nodes":[0,1]}])";
+    const std::string parent = R"({"name":"Box0"})";
+    ASSERT_NE(text.find(roots), std::string::npos);
+    ASSERT_NE(text.find(parent), std::string::npos);
+    text.replace(text.find(roots), roots.size(), R"("scenes":[{"nodes":[0]}])");
+    text.replace(text.find(parent), parent.size(), R"({"name":"Box0","children":[1]})");
+    const test::TempFile f(text, "rig.gltf");
+    const GltfTake take = read_gltf(f.path(), 0);
+    ASSERT_EQ(take.frames, 5u);
+    if (tangent == 0.0f) {
+      ASSERT_EQ(take.objects.size(), 1u);
+      EXPECT_EQ(take.objects[0].name, "Box1");
+    } else {
+      ASSERT_EQ(take.objects.size(), 2u);
+      EXPECT_EQ(take.objects[0].name, "Box0");
+      // A quarter of the way: dt (h10 + h11) tangent, 0.375 (the child, keyed at x = 1, at
+      // 1.375).
+      const double s4 = 0.25, dt = 4.0 / 24;
+      const double x =
+          dt * tangent * ((s4 * s4 * s4 - 2 * s4 * s4 + s4) + (s4 * s4 * s4 - s4 * s4));
+      EXPECT_NEAR(x, 0.375, 1e-12);
+      EXPECT_NEAR(take.objects[0].world[1].translation.x(), x, 1e-6);
+      EXPECT_NEAR(take.objects[1].world[1].translation.x(), x + 1.0, 1e-6);
+    }
+  }
+}
+
 // A sampler that cannot be read is an error naming it, not a guess.
 TEST(GltfReader, SamplersThatCannotBeReadAreAnError) {
   KeyedChannel smooth;
