@@ -161,6 +161,11 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
     }
     j["summary"]["force_plates"] = std::move(plates);
   }
+  if (summary.gaps.objects > 0) {
+    j["summary"]["gaps"] = {{"objects", summary.gaps.objects},
+                            {"most_frames", summary.gaps.most_frames},
+                            {"constraints", summary.gaps.constraints}};
+  }
   if (!summary.props.empty()) {
     nlohmann::ordered_json props = nlohmann::ordered_json::array();
     for (const PropSummary& p : summary.props) {
@@ -348,6 +353,10 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
   }
   if (const std::string raised = raised_tolerances_text(take, counts, 90); !raised.empty()) {
     out << "jitter    " << raised << '\n';
+  }
+  const std::vector<std::string> gaps = describe_gaps(take, s.gaps, settings.split_at_gaps);
+  for (std::size_t k = 0; k < gaps.size(); ++k) {
+    out << (k == 0 ? "gaps      " : "          ") << gaps[k] << '\n';
   }
   for (const FootSummary& f : s.feet) {
     std::snprintf(line, sizeof line, "footprints %-24s %3zu (%zu frames, %.1f %% of the take)\n",

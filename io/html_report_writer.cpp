@@ -404,6 +404,11 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
     }
     out << "</td></tr>\n";
   }
+  if (const std::vector<std::string> gaps = describe_gaps(take, s.gaps, settings.split_at_gaps);
+      !gaps.empty()) {
+    out << "<tr><th>filled frames</th><td id=\"gaps\">" << escape(gaps[0]) << "; "
+        << escape(gaps[1]) << "</td></tr>\n";
+  }
   for (const PropSummary& p : s.props) {
     out << "<tr><th>prop " << escape(p.prop) << "</th><td>moves on " << p.moving_frames
         << " frames, ";

@@ -234,9 +234,31 @@ Eigen::Vector3d up_axis(const Take& take) {
   return up;
 }
 
+std::vector<std::string> describe_gaps(const Take& take, const GapSummary& gaps,
+                                       bool split_at_gaps) {
+  if (gaps.objects == 0) {
+    return {};
+  }
+  return {std::to_string(gaps.objects) + " of " + std::to_string(take.objects.size()) +
+              " objects filled in on some frames (up to " + std::to_string(gaps.most_frames) +
+              " each)",
+          split_at_gaps ? std::string("constraints end there (split at gaps)")
+                        : std::to_string(gaps.constraints) + " constraint" +
+                              (gaps.constraints == 1 ? " spans" : "s span") +
+                              " such frames; --split-at-gaps ends constraints there"};
+}
+
 ReportSummary summarize(const Take& take, const std::vector<Constraint>& constraints,
                         const std::vector<char>& prop_examined_with_holder) {
   ReportSummary s;
+  for (const Object& o : take.objects) {
+    const std::size_t filled = o.filled_frames();
+    s.gaps.objects += filled > 0;
+    s.gaps.most_frames = std::max(s.gaps.most_frames, filled);
+  }
+  for (const Constraint& c : constraints) {
+    s.gaps.constraints += s.gaps.objects > 0 && interpolated_frames(take, c) > 0;
+  }
   for (const Constraint& c : constraints) {
     (c.kind == ConstraintKind::rigid  ? s.rigid
      : c.kind == ConstraintKind::line ? s.line

@@ -43,12 +43,20 @@ struct PropSummary {
   bool held_examined = true;
 };
 
+// Frames filled in rather than measured (C3D and TRC gaps, Object::filled).
+struct GapSummary {
+  std::size_t objects = 0;      // objects with a frame filled in
+  std::size_t most_frames = 0;  // the most frames filled in for one object
+  std::size_t constraints = 0;  // constraints over a frame filled in for their object or reference
+};
+
 struct ReportSummary {
   std::size_t rigid = 0;
   std::size_t line = 0;
   std::size_t point = 0;
   std::vector<FootSummary> feet;   // in take order
   std::vector<PropSummary> props;  // in take order
+  GapSummary gaps;
 };
 
 // Feet are feet_of(take). A footprint is a maximal run of frames covered by world
@@ -57,6 +65,12 @@ struct ReportSummary {
 // examined against an object that is no prop.
 ReportSummary summarize(const Take& take, const std::vector<Constraint>& constraints,
                         const std::vector<char>& prop_examined_with_holder = {});
+
+// The reports' lines on the take's gaps: "9 of 44 objects filled in on some frames (up to 92
+// each)", then "21 constraints span such frames; --split-at-gaps ends constraints there" or,
+// with `split_at_gaps`, "constraints end there (split at gaps)". None for a take without gaps.
+std::vector<std::string> describe_gaps(const Take& take, const GapSummary& gaps,
+                                       bool split_at_gaps);
 
 // Whether `name` names a foot segment (foot, ankle or toe, any case).
 bool is_foot_name(const std::string& name);

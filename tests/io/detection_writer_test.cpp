@@ -344,6 +344,47 @@ TEST(DetectionWriter, TextCsvAndHtmlCountTheInterpolatedFramesToo) {
   write_html_report(measured, seen, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
   EXPECT_EQ(measured.str().find("class=\"gap\""), std::string::npos);
   EXPECT_EQ(measured.str().find("k-gap\">"), std::string::npos);
+  EXPECT_EQ(measured.str().find("id=\"gaps\""), std::string::npos);
+}
+
+// The summaries say how many objects have gaps and how many constraints span them, and point
+// to --split-at-gaps; split at gaps, that constraints end there; without gaps, nothing.
+TEST(DetectionWriter, SummariesCountTheObjectsWithGapsAndTheConstraintsOverThem) {
+  const Take take = markers();  // the hand filled on frames 2-3, the box on 7
+  const std::vector<Constraint> constraints = {constraint(0, 1, 1, 8),
+                                               constraint(1, std::nullopt, 0, 6)};
+  std::ostringstream text, json, html;
+  write_detection_text(text, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
+  write_detection_json(json, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
+  write_html_report(html, take, DetectionSettings{}, constraints, DetectionCounts{3, 0, {}});
+  EXPECT_NE(text.str().find("\ngaps      2 of 2 objects filled in on some frames (up to 2 each)\n"
+                            "          1 constraint spans such frames; --split-at-gaps ends "
+                            "constraints there\n"),
+            std::string::npos)
+      << text.str();
+  const nlohmann::json gaps = nlohmann::json::parse(json.str())["summary"]["gaps"];
+  EXPECT_EQ(gaps, nlohmann::json({{"objects", 2}, {"most_frames", 2}, {"constraints", 1}}));
+  EXPECT_NE(html.str().find("<td id=\"gaps\">2 of 2 objects filled in on some frames (up to 2 "
+                            "each); 1 constraint spans such frames"),
+            std::string::npos);
+  DetectionSettings split;
+  split.split_at_gaps = true;
+  std::ostringstream split_text;
+  write_detection_text(split_text, take, split, {}, DetectionCounts{3, 0, {}});
+  EXPECT_NE(split_text.str().find("(up to 2 each)\n          constraints end there (split at "
+                                  "gaps)\n"),
+            std::string::npos);
+  Take seen = markers();
+  for (Object& o : seen.objects) {
+    o.filled.clear();
+  }
+  std::ostringstream plain_text, plain_json;
+  write_detection_text(plain_text, seen, DetectionSettings{}, constraints,
+                       DetectionCounts{3, 0, {}});
+  write_detection_json(plain_json, seen, DetectionSettings{}, constraints,
+                       DetectionCounts{3, 0, {}});
+  EXPECT_EQ(plain_text.str().find("\ngaps "), std::string::npos);
+  EXPECT_FALSE(nlohmann::json::parse(plain_json.str())["summary"].contains("gaps"));
 }
 
 // A file of several clips: every report says which were read, so that none is left out
