@@ -4,7 +4,8 @@
 # diff the two listings. The inputs: the bundled take, the benchmark takes of
 # bench/whole_process.py (made as it makes them), `--references all`, one thread,
 # `--both-directions`, every take of MOCAP_DIR (the ManipNet files as one take, the Bandai
-# run also with --min-duration 0.1), and Blender's exports in tests/data/blender. Inputs not present are listed as absent.
+# run also with --min-duration 0.1, the Vicon take also split at gaps, one way and both
+# ways), and Blender's exports in tests/data/blender. Inputs not present are listed as absent.
 # Usage: bench/same_reports.sh [PROGRAM] [MOCAP_DIR] [OUT_DIR]
 #   (defaults: build/cli/stillpoint, ../shared/data/mocap, build/same-reports)
 # Prints "CHECKSUM  ARGUMENTS" per input; the reports themselves are kept in OUT_DIR.
@@ -53,6 +54,8 @@ done
 report "$mocap/manipnet_mug1_object.bvh" "$mocap/manipnet_mug1_leftHand.bvh" \
   "$mocap/manipnet_mug1_rightHand.bvh"
 report --min-duration 0.1 "$mocap/bandai2_run_normal_001.bvh"
+report --split-at-gaps "$mocap/ezc3d_vicon_box_and_right_arm.c3d"
+report --split-at-gaps --both-directions "$mocap/ezc3d_vicon_box_and_right_arm.c3d"
 for f in tests/data/blender/*.glb tests/data/blender/*.fbx; do
   report "$f"
 done
