@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -21,10 +22,12 @@
 #include "cli/batch_command.hpp"
 #include "cli/detection_counts.hpp"
 #include "cli/detection_options.hpp"
+#include "io/c3d_event_writer.hpp"
 #include "io/constraint_csv_writer.hpp"
 #include "io/contact_comparison.hpp"
 #include "io/contact_labels.hpp"
 #include "io/detection_writer.hpp"
+#include "io/file_bytes.hpp"
 #include "io/gait_events_writer.hpp"
 #include "io/html_report_writer.hpp"
 #include "io/input_error.hpp"
@@ -48,6 +51,7 @@ struct TakeArgs {
   std::string format = "text";
   std::string output;
   std::string html;
+  std::string c3d_events;   // detect: a copy of the C3D take with the gait events found added
   std::size_t threads = 0;  // 0: all CPUs
 };
 
@@ -143,6 +147,40 @@ int run_info(const TakeArgs& args, std::ostream& out) {
   return kExitOk;
 }
 
+// A copy of the take's one C3D file at `path` with the foot strikes and foot offs found
+// added to its events (io/c3d_event_writer.hpp): context "Left" or "Right" from the foot's
+// name ("General" when it gives no side), label "Foot Strike" or "Foot Off".
+void write_c3d_events(const std::string& path, const Take& take,
+                      const std::vector<Constraint>& constraints) {
+  const std::string& source = take.files.front();
+  if (take.files.size() != 1) {
+    throw InputError(source, 0,
+                     "is one of the take's " + std::to_string(take.files.size()) +
+                         " files, expected a take of one C3D file for --c3d-events");
+  }
+  if (lower_extension(source) != ".c3d") {
+    throw InputError(source, 0, "is no C3D file, expected one for --c3d-events");
+  }
+  std::error_code ec;
+  if (std::filesystem::equivalent(source, path, ec)) {
+    throw InputError(path, 0, "is the take itself, expected another path for --c3d-events");
+  }
+  std::vector<C3dEventToWrite> events;
+  for (const GaitEvent& e : gait_events(summarize(take, constraints).feet, take.frames)) {
+    const char side = name_side(e.foot);  // 'L', 'R' or 0
+    events.push_back({side == 'L'   ? "Left"
+                      : side == 'R' ? "Right"
+                                    : "General",
+                      e.strike ? "Foot Strike" : "Foot Off", "stillpoint: " + e.foot, e.frame});
+  }
+  const std::string written = c3d_with_events(file_bytes(source, "a C3D file"), source, events);
+  std::ofstream file(path, std::ios::binary);
+  if (!file || !file.write(written.data(), static_cast<std::streamsize>(written.size())) ||
+      !file.flush()) {
+    throw InputError(path, 0, "cannot write the C3D file");
+  }
+}
+
 int run_detect(const TakeArgs& args, const DetectionSettings& given, std::ostream& out) {
   // The detection's threads start while the files are read (kernel/worker_pool.hpp).
   start_workers(thread_count(args.threads) - 1);
@@ -169,6 +207,10 @@ int run_detect(const TakeArgs& args, const DetectionSettings& given, std::ostrea
       write_detection_text(o, take, settings, d.constraints, counts);
     }
   });
+  // Last: a file it cannot write loses no report.
+  if (!args.c3d_events.empty()) {
+    write_c3d_events(args.c3d_events, take, d.constraints);
+  }
   return kExitOk;
 }
 
@@ -261,6 +303,10 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
         ->check(CLI::IsMember({"text", "json", "csv", "contacts", "events"}));
     detect->add_option("--html", detect_args.html,
                        "also write a self-contained HTML report (timeline, top view) to this file");
+    detect->add_option("--c3d-events", detect_args.c3d_events,
+                       "also write a copy of the C3D take with the foot strikes and foot offs "
+                       "found added to its events (Left/Right \"Foot Strike\", \"Foot Off\"), for "
+                       "Nexus, Visual3D or Mokka");
     add_detection_options(*detect, detect_options);
     detect->footer(
         "Examples:\n"
@@ -270,7 +316,8 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
         "  stillpoint detect --references all --drift-tolerance 0.01 take.bvh\n"
         "  stillpoint detect --references world --format csv trial.c3d\n"
         "  stillpoint detect --objects feet --format contacts -o contacts.csv walk.bvh\n"
-        "  stillpoint detect --format events trial.c3d");
+        "  stillpoint detect --format events trial.c3d\n"
+        "  stillpoint detect --c3d-events trial_events.c3d trial.c3d");
   }
 
   CompareArgs compare_args;

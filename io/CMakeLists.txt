@@ -7,6 +7,7 @@ add_library(stillpoint_io STATIC
   trc_parser.cpp
   acclaim_parser.cpp
   acclaim_objects.cpp
+  c3d_event_writer.cpp
   clip_listing.cpp
   constraint_csv_writer.cpp
   contact_comparison.cpp

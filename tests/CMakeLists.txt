@@ -25,6 +25,7 @@ add_executable(stillpoint_tests
   merge/interval_fit_test.cpp
   detect/object_pair_test.cpp
   io/bvh_parser_test.cpp
+  io/c3d_event_writer_test.cpp
   io/c3d_objects_test.cpp
   io/c3d_parser_test.cpp
   io/trc_parser_test.cpp

@@ -34,6 +34,9 @@ cli_test(detect_both_directions 0 ARGS detect --both-directions ${take}
          OUT "swept forward and backward in time\n.*summary   555 constraints")
 cli_test(detect_both_directions_json 0 ARGS detect --both-directions --format json ${take}
          OUT "\"keep_implied\":false,\"both_directions\":true")
+# --c3d-events writes a C3D take's copy: a BVH take is an error naming it, and no file.
+cli_test(detect_c3d_events_of_a_bvh_take 1 ARGS detect --c3d-events events.c3d ${take}
+         ERR "^stillpoint: error: [^\n]*start_walk_stop.bvh: is no C3D file, expected one for --c3d-events\n?$")
 # A BVH take has no gap: split at gaps, it gives the default's constraints.
 cli_test(detect_split_at_gaps 0 ARGS detect --split-at-gaps ${take}
          OUT "split at gaps: constraints on measured frames only\n.*summary   401 constraints")

@@ -7,7 +7,8 @@
 // the rate (`--fps 50`, under which a file's own rate need not be one), the rest is the file. The
 // contract checked, beyond the sanitizers' (no crash, no undefined behaviour, no leak): the exit
 // code is 0 or 1, and on 1 the diagnostic is one line naming the file, from the readers' own checks
-// (not an exception they let escape). libFuzzer's -timeout and -rss_limit_mb catch hangs and giant
+// (not an exception they let escape). A C3D file is also written with the events found
+// (`detect --c3d-events`), whose read-back check must never find the copy different. libFuzzer's -timeout and -rss_limit_mb catch hangs and giant
 // allocations.
 //
 // Built with -DSTILLPOINT_FUZZ=ON and clang (tests/fuzz/README.md).
@@ -36,6 +37,11 @@ void run_command(const std::vector<std::string>& paths, std::initializer_list<co
   std::ostringstream out, err;
   const int rc = stillpoint::run(static_cast<int>(argv.size()), argv.data(), out, err);
   stillpoint::fuzz::expect_exit_contract(rc, err.str(), paths, argv[1]);
+  // The C3D event writer reads back what it wrote: a difference is its fault, not the file's.
+  if (err.str().find("once written, found others") != std::string::npos) {
+    std::fprintf(stderr, "the C3D written differs from the one read: %s", err.str().c_str());
+    std::abort();
+  }
 }
 
 constexpr const char* kTypes[3] = {".bvh", ".c3d", ".trc"};
@@ -67,6 +73,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   run_command(paths, {"detect", "--threads", "1"});
   run_command(paths, {"detect", "--threads", "2", "--format", "json", "--references", "all"});
+  if (data[0] % 4 == 1) {
+    const std::string events = stillpoint::fuzz::temp_file(".c3d");
+    run_command(paths, {"detect", "--threads", "1", "--c3d-events", events.c_str()});
+    std::remove(events.c_str());
+  }
   for (const std::string& p : paths) {
     std::remove(p.c_str());
   }

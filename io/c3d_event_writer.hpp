@@ -1,0 +1,40 @@
+#pragma once
+// A C3D file with events added to its EVENT group (c3d.org, "The C3D File Format User Guide":
+// EVENT:USED, CONTEXTS, LABELS, DESCRIPTIONS, TIMES, ICON_IDS and GENERIC_FLAGS), so that gait
+// software (Vicon Nexus, Visual3D, Mokka) shows the foot strikes and foot offs stillpoint found
+// beside the lab's own. Hand-written, as the reader (c3d_file.hpp): no Debian package writes
+// C3D.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace stillpoint {
+
+struct C3dEventToWrite {
+  std::string context;      // "Left", "Right", "General"
+  std::string label;        // "Foot Strike", "Foot Off"
+  std::string description;  // a line of text: who found it
+  std::size_t frame = 0;    // the file's row: 0 is its first frame
+};
+
+// At most this many events in all: a C3D parameter's dimensions are bytes.
+constexpr std::size_t kMaxC3dEvents = 255;
+
+// The bytes of the C3D file `bytes` (read from `path`, named in messages) with `events` after
+// the events it has. Its EVENT group (made when it has none) gets the seven arrays anew: its
+// own events first, each with its context, label, description, time, icon and flag as they
+// were, then `events`, timed at the file's rate from its capture's first frame (EVENT:TIMES,
+// minutes and seconds), with icon 0 and flag 0. Every other parameter and every byte of the
+// data section are kept; the data section moves by whole 512-byte blocks when the parameter
+// section grows, and the header's data block number and POINT:DATA_START follow it. The
+// result is read back (parse_c3d) and checked to hold the same points on every frame and the
+// events. With no events to add, the file as it is. Throws InputError naming `path` for a file
+// it cannot read, and with events to add for one of the DEC or MIPS processor formats (only
+// Intel's is written), with no frame rate, or that would hold more than kMaxC3dEvents events or
+// a data section beyond block 32767.
+std::string c3d_with_events(std::string_view bytes, const std::string& path,
+                            const std::vector<C3dEventToWrite>& events);
+
+}  // namespace stillpoint

@@ -1,0 +1,176 @@
+// c3d_with_events: the events written are read back, after the file's own, and nothing else
+// of the file changes.
+
+#include "io/c3d_event_writer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "c3d_test_file.hpp"
+#include "io/c3d_file.hpp"
+#include "io/file_bytes.hpp"
+#include "io/input_error.hpp"
+#include "io/report_summary.hpp"
+#include "io/take_loader.hpp"
+#include "merge/detect_constraints.hpp"
+#include "test_support.hpp"
+
+namespace stillpoint {
+namespace {
+
+// Two markers over 100 frames at 100 Hz, numbered from 10 in the file, one unseen on frame 3.
+test::C3dSpec two_markers() {
+  test::C3dSpec s;
+  s.labels = {"LHEE", "RHEE"};
+  s.first_frame = 10;
+  for (int f = 0; f < 100; ++f) {
+    s.frames.push_back({f * 1.0, 2.0, 3.0, 4.0, f * 0.5, 6.0});
+  }
+  s.frames[3][0] = s.frames[3][1] = s.frames[3][2] = std::nan("");
+  return s;
+}
+
+// The header's data section block number (1-based).
+std::size_t data_block(const std::string& c3d) {
+  return static_cast<unsigned char>(c3d[16]) |
+         static_cast<std::size_t>(static_cast<unsigned char>(c3d[17])) << 8;
+}
+
+void expect_same_points(const C3dFile& a, const C3dFile& b) {
+  EXPECT_EQ(a.labels, b.labels);
+  EXPECT_EQ(a.frames, b.frames);
+  EXPECT_EQ(a.first_frame, b.first_frame);
+  EXPECT_EQ(a.rate, b.rate);
+  ASSERT_EQ(a.positions.size(), b.positions.size());
+  EXPECT_EQ(std::memcmp(a.positions.data(), b.positions.data(), 8 * a.positions.size()), 0);
+}
+
+TEST(C3dEventWriter, EventsComeAfterTheFilesOwnTimedFromTheCapturesFirstFrame) {
+  test::C3dSpec spec = two_markers();
+  spec.event_contexts = {"Left"};
+  spec.event_labels = {"Foot Strike"};
+  spec.event_times = {0.0, 0.2};
+  const std::string original = test::c3d_file(spec);
+  const std::string written = c3d_with_events(original, "walk.c3d",
+                                              {{"Right", "Foot Strike", "stillpoint: RFOOT", 5},
+                                               {"Right", "Foot Off", "stillpoint: RFOOT", 50}});
+  const C3dFile before = parse_c3d(original, "walk.c3d");
+  const C3dFile after = parse_c3d(written, "walk.c3d");
+  expect_same_points(before, after);
+  ASSERT_EQ(after.events.size(), 3u);
+  EXPECT_EQ(after.events[0].context, "Left");
+  EXPECT_EQ(after.events[0].label, "Foot Strike");
+  EXPECT_NEAR(after.events[0].time, 0.2, 1e-7);
+  // Frame 5 of the file is its frame number 15, 0.14 s after the capture's frame 1.
+  EXPECT_EQ(after.events[1].context, "Right");
+  EXPECT_EQ(after.events[1].label, "Foot Strike");
+  EXPECT_NEAR(after.events[1].time, 0.14, 1e-7);
+  EXPECT_EQ(after.events[2].label, "Foot Off");
+  EXPECT_NEAR(after.events[2].time, 0.59, 1e-7);
+  // The parameters fit the blocks they had: the data section did not move, nor change.
+  ASSERT_EQ(written.size(), original.size());
+  const std::size_t data = (data_block(original) - 1) * 512;
+  EXPECT_EQ(data_block(written), data_block(original));
+  EXPECT_TRUE(written.compare(data, std::string::npos, original, data) == 0);
+}
+
+TEST(C3dEventWriter, AFileWithoutEventsGetsAnEventGroup) {
+  const test::C3dSpec spec = two_markers();
+  const std::string original = test::c3d_file(spec);
+  ASSERT_TRUE(parse_c3d(original, "walk.c3d").events.empty());
+  const C3dFile after =
+      parse_c3d(c3d_with_events(original, "walk.c3d", {{"Left", "Foot Off", "", 99}}), "walk.c3d");
+  ASSERT_EQ(after.events.size(), 1u);
+  EXPECT_EQ(after.events[0].context, "Left");
+  EXPECT_NEAR(after.events[0].time, 1.08, 1e-6);
+  expect_same_points(parse_c3d(original, "walk.c3d"), after);
+}
+
+// Many events outgrow the parameter section's blocks: the data moves by whole blocks, and the
+// header's data block number follows.
+TEST(C3dEventWriter, TheDataMovesWhenTheParametersGrow) {
+  const test::C3dSpec spec = two_markers();
+  const std::string original = test::c3d_file(spec);
+  std::vector<C3dEventToWrite> many;
+  for (std::size_t k = 0; k < 200; ++k) {
+    many.push_back({k % 2 ? "Right" : "Left", k % 3 ? "Foot Strike" : "Foot Off",
+                    "stillpoint: a description long enough to need blocks " + std::to_string(k),
+                    k % 100});
+  }
+  const std::string written = c3d_with_events(original, "walk.c3d", many);
+  ASSERT_GT(written.size(), original.size());
+  EXPECT_EQ((written.size() - original.size()) % 512, 0u);
+  const std::size_t moved = (written.size() - original.size()) / 512;
+  EXPECT_EQ(data_block(written), data_block(original) + moved);
+  EXPECT_TRUE(written.compare((data_block(written) - 1) * 512, std::string::npos, original,
+                              (data_block(original) - 1) * 512) == 0);
+  const C3dFile after = parse_c3d(written, "walk.c3d");
+  expect_same_points(parse_c3d(original, "walk.c3d"), after);
+  ASSERT_EQ(after.events.size(), 200u);
+  EXPECT_EQ(after.events[199].context, "Right");
+  EXPECT_NEAR(after.events[199].time, (10.0 + 99.0 - 1.0) / 100.0, 1e-6);
+  // Written again, the file's 200 events come first.
+  const C3dFile again =
+      parse_c3d(c3d_with_events(written, "walk.c3d", {{"General", "Left-FP", "", 0}}), "w.c3d");
+  ASSERT_EQ(again.events.size(), 201u);
+  EXPECT_EQ(again.events[200].label, "Left-FP");
+}
+
+TEST(C3dEventWriter, FilesItCannotWriteAreAnError) {
+  test::C3dSpec spec = two_markers();
+  std::vector<C3dEventToWrite> too_many(256, {"Left", "Foot Strike", "", 1});
+  try {
+    c3d_with_events(test::c3d_file(spec), "walk.c3d", too_many);
+    ADD_FAILURE() << "256 events written";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "walk.c3d");
+    EXPECT_NE(e.message().find("256 events, expected at most 255"), std::string::npos);
+  }
+  spec.processor = 85;  // DEC
+  try {
+    c3d_with_events(test::c3d_file(spec), "dec.c3d", {{"Left", "Foot Strike", "", 1}});
+    ADD_FAILURE() << "a DEC file written";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message().find("an Intel (84) processor type"), std::string::npos);
+  }
+  EXPECT_THROW(c3d_with_events("not a C3D file", "x.c3d", {}), InputError);
+}
+
+// The shared gait walk: its 17 labelled events and the strikes and offs found, read back as a
+// take: each found one on its frame.
+TEST(C3dEventWriter, TheSharedWalkGetsTheEventsFoundBesideItsOwn) {
+  STILLPOINT_SHARED_MOCAP_DIR_OR_SKIP(dir);
+  const std::string path = dir + "/c3dorg_pyCGM2_CGM24_Walking01_events.c3d";
+  const Take take = load_take({path});
+  const Detection d = detect_constraints(take, DetectionSettings{});
+  std::vector<C3dEventToWrite> found;
+  for (const FootSummary& f : summarize(take, d.constraints).feet) {
+    for (const auto& [first, last] : f.prints) {
+      found.push_back({name_side(f.foot) == 'L' ? "Left" : "Right", "Foot Strike", "", first});
+    }
+  }
+  ASSERT_GE(found.size(), 8u);
+  const test::TempFile out(c3d_with_events(file_bytes(path, "a C3D file"), path, found),
+                           "walk_events.c3d");
+  const Take back = load_take({out.path()});
+  ASSERT_EQ(back.labelled_events.size(), take.labelled_events.size() + found.size());
+  for (std::size_t k = 0; k < found.size(); ++k) {
+    const LabelledEvent& e = back.labelled_events[take.labelled_events.size() + k];
+    EXPECT_EQ(e.context, found[k].context);
+    EXPECT_EQ(e.frame, std::optional<std::size_t>(found[k].frame)) << k;
+  }
+  ASSERT_EQ(back.objects.size(), take.objects.size());
+  for (std::size_t o = 0; o < take.objects.size(); ++o) {
+    EXPECT_EQ(back.objects[o].world.size(), take.objects[o].world.size());
+    for (std::size_t f = 0; f < take.frames; f += 50) {
+      EXPECT_EQ(back.objects[o].world[f].translation, take.objects[o].world[f].translation);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace stillpoint
