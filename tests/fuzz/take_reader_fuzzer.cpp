@@ -8,8 +8,8 @@
 // contract checked, beyond the sanitizers' (no crash, no undefined behaviour, no leak): the exit
 // code is 0 or 1, and on 1 the diagnostic is one line naming the file, from the readers' own checks
 // (not an exception they let escape). A C3D file is also written with the events found
-// (`detect --c3d-events`), whose read-back check must never find the copy different. libFuzzer's -timeout and -rss_limit_mb catch hangs and giant
-// allocations.
+// (`detect --c3d-events`), whose read-back check must never find the copy different.
+// libFuzzer's -timeout and -rss_limit_mb catch hangs and giant allocations.
 //
 // Built with -DSTILLPOINT_FUZZ=ON and clang (tests/fuzz/README.md).
 
