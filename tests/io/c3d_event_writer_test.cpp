@@ -163,6 +163,19 @@ TEST(C3dEventWriter, TheSharedWalkGetsTheEventsFoundBesideItsOwn) {
     EXPECT_EQ(e.context, found[k].context);
     EXPECT_EQ(e.frame, std::optional<std::size_t>(found[k].frame)) << k;
   }
+  // Enough events to outgrow the file's parameter blocks: its data moves, read back the same
+  // (c3d_with_events checks every point of every frame).
+  const std::string bytes = file_bytes(path, "a C3D file");
+  const std::vector<C3dEventToWrite> many(
+      kMaxC3dEvents - take.labelled_events.size(),
+      {"Left", "Foot Strike", "stillpoint: enough text to need more blocks than the file has", 1});
+  const std::string grown = c3d_with_events(bytes, path, many);
+  EXPECT_GT(grown.size(), bytes.size());
+  EXPECT_EQ(parse_c3d(grown, path).events.size(), kMaxC3dEvents);
+  // And a file of another lab (Vicon Nexus 2.4, analog EMG beside the markers), grown too.
+  const std::string box = dir + "/ezc3d_vicon_box_and_right_arm.c3d";
+  const std::string box_bytes = file_bytes(box, "a C3D file");
+  EXPECT_EQ(parse_c3d(c3d_with_events(box_bytes, box, many), box).events.size(), many.size());
   ASSERT_EQ(back.objects.size(), take.objects.size());
   for (std::size_t o = 0; o < take.objects.size(); ++o) {
     EXPECT_EQ(back.objects[o].world.size(), take.objects[o].world.size());
