@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <optional>
+#include <sstream>
 
 #include "io/c3d_file.hpp"
 #include "io/input_error.hpp"
@@ -99,6 +100,12 @@ class Writer {
       // Seconds from the capture's frame 1, as the reader takes them (take_loader.cpp).
       const double t = static_cast<double>(before.first_frame + e.frame - 1) / before.rate;
       const double minutes = std::floor(t / 60.0);
+      if (!(std::abs(minutes) < 1e30)) {  // a float, and seconds below a minute, hold it
+        std::ostringstream what;
+        what << "an event time of " << t << " s at " << before.rate
+             << " frames per second, expected one a C3D float holds";
+        fail(20, what.str());
+      }
       new_contexts.push_back(e.context);
       new_labels.push_back(e.label);
       new_descriptions.push_back(e.description);

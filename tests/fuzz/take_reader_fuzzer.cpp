@@ -21,9 +21,12 @@
 #include <initializer_list>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cli/run.hpp"
+#include "io/c3d_event_writer.hpp"
+#include "io/input_error.hpp"
 #include "tests/fuzz/fuzz_contract.hpp"
 
 namespace {
@@ -77,6 +80,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string events = stillpoint::fuzz::temp_file(".c3d");
     run_command(paths, {"detect", "--threads", "1", "--c3d-events", events.c_str()});
     std::remove(events.c_str());
+    // The writer on its own, with an event whatever the take's feet: any file it reads.
+    try {
+      stillpoint::c3d_with_events(std::string_view(bytes, n), paths[0],
+                                  {{"Left", "Foot Strike", "fuzz", 0}});
+    } catch (const stillpoint::InputError& e) {
+      if (std::string(e.what()).find("once written, found others") != std::string::npos) {
+        std::fprintf(stderr, "the C3D written differs from the one read: %s\n", e.what());
+        std::abort();
+      }
+    }
   }
   for (const std::string& p : paths) {
     std::remove(p.c_str());

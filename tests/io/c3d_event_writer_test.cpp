@@ -130,6 +130,15 @@ TEST(C3dEventWriter, FilesItCannotWriteAreAnError) {
     EXPECT_EQ(e.file(), "walk.c3d");
     EXPECT_NE(e.message().find("256 events, expected at most 255"), std::string::npos);
   }
+  // A rate so small that the event's time is beyond a float (a fuzzed file's).
+  test::C3dSpec slow = two_markers();
+  slow.rate = 1e-38;
+  try {
+    c3d_with_events(test::c3d_file(slow), "slow.c3d", {{"Left", "Foot Strike", "", 1}});
+    ADD_FAILURE() << "an event beyond a float written";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message().find("expected one a C3D float holds"), std::string::npos);
+  }
   spec.processor = 85;  // DEC
   try {
     c3d_with_events(test::c3d_file(spec), "dec.c3d", {{"Left", "Foot Strike", "", 1}});
