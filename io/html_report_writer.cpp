@@ -121,10 +121,8 @@ void timeline(std::ostream& out, const Take& take, const std::vector<Constraint>
     out << "</text>\n";
     // The frames filled in for the row's object or reference (C3D gaps), under its
     // constraints: where --split-at-gaps ends them, and where the others count them.
-    const Object& object = take.objects[rows[r].first];
-    const Object* reference = rows[r].second ? &take.objects[*rows[r].second] : nullptr;
     const auto filled = [&](std::size_t f) {
-      return object.filled_at(f) || (reference != nullptr && reference->filled_at(f));
+      return filled_at(take, rows[r].first, rows[r].second, f);
     };
     for (std::size_t f = 0; f < take.frames; ++f) {
       if (!filled(f)) {

@@ -176,15 +176,19 @@ std::vector<std::size_t> children_of(const Take& take, std::size_t index) {
   return out;
 }
 
+bool filled_at(const Take& take, std::size_t object, std::optional<std::size_t> reference,
+               std::size_t f) {
+  return take.objects[object].filled_at(f) || (reference && take.objects[*reference].filled_at(f));
+}
+
 std::size_t interpolated_frames(const Take& take, const Constraint& c) {
-  const Object& object = take.objects[c.object];
-  const Object* reference = c.reference ? &take.objects[*c.reference] : nullptr;
-  if (object.filled.empty() && (reference == nullptr || reference->filled.empty())) {
+  if (take.objects[c.object].filled.empty() &&
+      (!c.reference || take.objects[*c.reference].filled.empty())) {
     return 0;
   }
   std::size_t n = 0;
   for (std::size_t f = c.start; f <= c.end; ++f) {
-    n += object.filled_at(f) || (reference != nullptr && reference->filled_at(f));
+    n += filled_at(take, c.object, c.reference, f);
   }
   return n;
 }

@@ -186,8 +186,13 @@ std::string reference_name(const Take& take, const std::optional<std::size_t>& r
 // Indices of the direct children of object `index`, in take order.
 std::vector<std::size_t> children_of(const Take& take, std::size_t index);
 
+// Whether frame f's pose of `object` or of `reference` (nullopt: the world, never filled) was
+// interpolated, not measured (Object::filled: C3D and TRC gaps).
+bool filled_at(const Take& take, std::size_t object, std::optional<std::size_t> reference,
+               std::size_t f);
+
 // The frames of c on which the pose of its object or of its reference was interpolated, not
-// measured (Object::filled: C3D gaps).
+// measured (filled_at).
 std::size_t interpolated_frames(const Take& take, const Constraint& c);
 
 }  // namespace stillpoint

@@ -28,7 +28,7 @@ std::vector<char> unmeasured_frames(const Take& take, const ObjectPair& pair) {
   }
   std::vector<char> out(take.frames, 0);
   for (std::size_t f = 0; f < take.frames; ++f) {
-    out[f] = object.filled_at(f) || (reference != nullptr && reference->filled_at(f)) ? 1 : 0;
+    out[f] = filled_at(take, pair.object, pair.reference, f) ? 1 : 0;
   }
   return out;
 }
