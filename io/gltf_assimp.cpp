@@ -324,6 +324,14 @@ unsigned clip_index(const std::vector<Clip>& clips, const std::string& clip,
                        ") of one of its animations: " + names);
 }
 
+// The index `v` gives into the file's `nodes`; nullopt when it is none of them.
+std::optional<std::size_t> node_index(const nlohmann::json& nodes, const nlohmann::json& v) {
+  if (!v.is_number_unsigned() || v.get<std::size_t>() >= nodes.size()) {
+    return std::nullopt;
+  }
+  return v.get<std::size_t>();
+}
+
 // The aiNode of each of a glTF file's nodes (its JSON `j`), by index: Assimp's nodes
 // `ai_nodes` (depth-first, children in order) are the file's scene's roots and the nodes
 // below them in that order, under a root of Assimp's own when there are several, each with the
@@ -336,12 +344,7 @@ std::vector<aiNode*> assimp_nodes_of(const nlohmann::json& j,
     return {};
   }
   const nlohmann::json& nodes = j["nodes"];
-  const auto index = [&](const nlohmann::json& v) -> std::optional<std::size_t> {
-    if (!v.is_number_unsigned() || v.get<std::size_t>() >= nodes.size()) {
-      return std::nullopt;
-    }
-    return v.get<std::size_t>();
-  };
+  const auto index = [&](const nlohmann::json& v) { return node_index(nodes, v); };
   const std::size_t scene_index =
       j.contains("scene") && j["scene"].is_number_unsigned() ? j["scene"].get<std::size_t>() : 0;
   if (scene_index >= j["scenes"].size() || !j["scenes"][scene_index].contains("nodes") ||
@@ -444,12 +447,7 @@ std::map<std::string, std::string> give_keyed_nodes_names_of_their_own(
     return {};
   }
   const nlohmann::json& nodes = j["nodes"];
-  const auto index = [&](const nlohmann::json& v) -> std::optional<std::size_t> {
-    if (!v.is_number_unsigned() || v.get<std::size_t>() >= nodes.size()) {
-      return std::nullopt;
-    }
-    return v.get<std::size_t>();
-  };
+  const auto index = [&](const nlohmann::json& v) { return node_index(nodes, v); };
   std::map<std::string, std::string> given;
   for (unsigned a = 0; a < scene.mNumAnimations; ++a) {
     std::vector<std::size_t> targets;
@@ -586,11 +584,13 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
   }
   // A glTF file's own JSON, for what Assimp does not hand on.
   std::string bytes;
+  GltfParts parts;  // views of `bytes`
   nlohmann::json file_json;
   std::vector<aiNode*> ai_of;
   if (!fbx) {
     bytes = file_bytes(path, "a glTF file");
-    file_json = nlohmann::json::parse(gltf_parts(bytes).json, nullptr, false);
+    parts = gltf_parts(bytes);
+    file_json = nlohmann::json::parse(parts.json, nullptr, false);
     ai_of = assimp_nodes_of(file_json, nodes);
   }
   // A node's name as the file gives it (objects, bones, cameras and lights by it).
@@ -598,7 +598,8 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
       give_keyed_nodes_names_of_their_own(*owned, nodes, file_json, ai_of);
   // The channels that are not linear, and the samplers of their paths.
   const std::map<ChannelTarget, ChannelSampler> shapes =
-      fbx ? std::map<ChannelTarget, ChannelSampler>{} : non_linear_channels(bytes, path);
+      fbx ? std::map<ChannelTarget, ChannelSampler>{}
+          : non_linear_channels(file_json, parts.bin, path);
   const std::map<const aiNodeAnim*, PathSamplers> samplers =
       channel_samplers(*scene, shapes, file_json, ai_of, path);
   const auto samplers_of = [&](const aiNodeAnim* channel) {

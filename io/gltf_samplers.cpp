@@ -286,16 +286,14 @@ GltfParts gltf_parts(const std::string& bytes) {
   return parts;
 }
 
-std::map<ChannelTarget, ChannelSampler> non_linear_channels(const std::string& bytes,
+std::map<ChannelTarget, ChannelSampler> non_linear_channels(const Json& j, std::string_view bin,
                                                             const std::string& path) {
-  const GltfParts parts = gltf_parts(bytes);
-  const Json j = Json::parse(parts.json, nullptr, false);
   std::map<ChannelTarget, ChannelSampler> out;
   const Json* animations = member(j, "animations");
   if (animations == nullptr || !animations->is_array()) {
     return out;
   }
-  Buffers buffers(j, parts.bin, path);
+  Buffers buffers(j, bin, path);
   for (std::size_t a = 0; a < animations->size(); ++a) {
     const Json& anim = (*animations)[a];
     const Json* channels = member(anim, "channels");

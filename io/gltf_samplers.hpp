@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <nlohmann/json_fwd.hpp>
 
 namespace stillpoint {
 
@@ -44,15 +45,17 @@ GltfParts gltf_parts(const std::string& bytes);
 // and its path.
 using ChannelTarget = std::tuple<std::size_t, std::size_t, ChannelPath>;
 
-// The channels of a glTF file (`bytes`: a .gltf file's text or a .glb file's bytes, read from
-// `path`) whose sampler is STEP or CUBICSPLINE, by target; channels of other paths (morph
+// The channels of a glTF file (`json`: its JSON, parsed, a discarded value when it is none;
+// `bin`: a .glb file's binary chunk, gltf_parts; read from `path`) whose sampler is STEP or
+// CUBICSPLINE, by target; channels of other paths (morph
 // weights) are left out. A cubic spline's tangents are read from its output accessor (as
 // float, or as normalised integers for a rotation), in a .glb file's binary chunk, a data URI
 // or a file beside `path`. Throws InputError naming `path` for a sampler or accessor that
 // cannot be read: an unknown interpolation, a cubic spline's output other than three values
 // per key, a sparse accessor, or an accessor beyond its buffer. An unparsable JSON gives no
 // channel here (Assimp's reading says what is wrong with it).
-std::map<ChannelTarget, ChannelSampler> non_linear_channels(const std::string& bytes,
+std::map<ChannelTarget, ChannelSampler> non_linear_channels(const nlohmann::json& json,
+                                                            std::string_view bin,
                                                             const std::string& path);
 
 }  // namespace stillpoint
