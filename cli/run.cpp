@@ -174,11 +174,9 @@ void write_c3d_events(const std::string& path, const Take& take,
                       e.strike ? "Foot Strike" : "Foot Off", "stillpoint: " + e.foot, e.frame});
   }
   const std::string written = c3d_with_events(file_bytes(source, "a C3D file"), source, events);
-  std::ofstream file(path, std::ios::binary);
-  if (!file || !file.write(written.data(), static_cast<std::streamsize>(written.size())) ||
-      !file.flush()) {
-    throw InputError(path, 0, "cannot write the C3D file");
-  }
+  emit(path, std::cout, [&](std::ostream& o) {
+    o.write(written.data(), static_cast<std::streamsize>(written.size()));
+  });
 }
 
 int run_detect(const TakeArgs& args, const DetectionSettings& given, std::ostream& out) {

@@ -319,31 +319,35 @@ TEST(GltfReader, ANodeKeyedConstantAlongACubicSplineWithTangentsMoves) {
 
 // A sampler that cannot be read is an error naming it, not a guess.
 TEST(GltfReader, SamplersThatCannotBeReadAreAnError) {
-  KeyedChannel smooth;
-  smooth.xs = {0, 4};
-  smooth.interpolation = "SMOOTH";
-  const test::TempFile f(sparse_and_dense_gltf(smooth), "smooth.gltf");
-  EXPECT_EQ(read_error(f.path()),
-            f.path() +
-                ": animation 1 channel 1's interpolation is 'SMOOTH', expected LINEAR, "
-                "STEP or CUBICSPLINE");
-  KeyedChannel short_cubic;
-  short_cubic.interpolation = "CUBICSPLINE";
-  short_cubic.values = {0, 0, 0, 0, 0, 0, 4, 0, 0, 0, 0, 0};  // four values for two keys
-  const test::TempFile g(sparse_and_dense_gltf(short_cubic), "short.gltf");
-  EXPECT_EQ(read_error(g.path()),
-            g.path() +
-                ": animation 1 sampler 1 is CUBICSPLINE with 2 keys and 4 output values, "
-                "expected three per key (in-tangent, value, out-tangent)");
-  KeyedChannel nan_tangent;
-  nan_tangent.interpolation = "CUBICSPLINE";
-  nan_tangent.values = {0, 0, 0, 0, 0, 0, std::numeric_limits<float>::quiet_NaN(), 0, 0, 0, 0, 0,
-                        4, 0, 0, 0, 0, 0};
-  const test::TempFile h(sparse_and_dense_gltf(nan_tangent), "nan.gltf");
-  EXPECT_EQ(read_error(h.path()),
-            h.path() +
-                ": animation 1 sampler 1's tangents of key 1 are not finite or beyond 1e12 "
-                "(file units), expected finite tangents within it");
+  struct Case {
+    std::string interpolation;
+    std::vector<float> xs, values;
+    std::string message;  // after the path
+  };
+  const Case cases[] = {
+      {"SMOOTH",
+       {0, 4},
+       {},
+       ": animation 1 channel 1's interpolation is 'SMOOTH', expected LINEAR, STEP or "
+       "CUBICSPLINE"},
+      {"CUBICSPLINE",
+       {},
+       {0, 0, 0, 0, 0, 0, 4, 0, 0, 0, 0, 0},  // four values for two keys
+       ": animation 1 sampler 1 is CUBICSPLINE with 2 keys and 4 output values, expected three "
+       "per key (in-tangent, value, out-tangent)"},
+      {"CUBICSPLINE",
+       {},
+       {0, 0, 0, 0, 0, 0, std::numeric_limits<float>::quiet_NaN(), 0, 0, 0, 0, 0, 4, 0, 0, 0, 0, 0},
+       ": animation 1 sampler 1's tangents of key 1 are not finite or beyond 1e12 (file units), "
+       "expected finite tangents within it"}};
+  for (const Case& c : cases) {
+    KeyedChannel channel;
+    channel.interpolation = c.interpolation;
+    channel.xs = c.xs;
+    channel.values = c.values;
+    const test::TempFile f(sparse_and_dense_gltf(channel), "sampler.gltf");
+    EXPECT_EQ(read_error(f.path()), f.path() + c.message);
+  }
 }
 
 TEST(GltfReader, KeysOffAnyFrameGridAreAnError) {
