@@ -3,6 +3,7 @@ add_library(stillpoint_io STATIC
   bvh_kinematics.cpp
   bvh_parser.cpp
   c3d_objects.cpp
+  c3d_parameters.cpp
   c3d_parser.cpp
   trc_parser.cpp
   acclaim_parser.cpp

@@ -1,6 +1,7 @@
 #include "io/c3d_event_writer.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -9,6 +10,7 @@
 #include <sstream>
 
 #include "io/c3d_file.hpp"
+#include "io/c3d_parameters.hpp"
 #include "io/input_error.hpp"
 
 namespace stillpoint {
@@ -17,21 +19,23 @@ namespace {
 
 constexpr std::size_t kBlock = 512;
 
-// One entry of the parameter section as stored (c3d.org user guide, "The parameter
-// section"): a group (id < 0) or a parameter of group -id's number (id > 0).
+constexpr std::size_t kNotRead = static_cast<std::size_t>(-1);
+
+// One entry of the parameter section to write (C3dParameterEntry says what it holds).
 struct Entry {
   int id = 0;
   std::string name;   // upper case
   std::string bytes;  // the whole entry; its next-entry offset is written anew
   std::size_t name_length = 0;
   int type = 0;                   // parameters: -1 char, 1 byte, 2 int16, 4 float
-  std::vector<std::size_t> dims;  // parameters
   std::size_t data = 0;           // parameters: where the values start in `bytes`
+  std::size_t source = kNotRead;  // its index in the file's entries; kNotRead when new
 };
 
 class Writer {
  public:
-  Writer(std::string_view bytes, const std::string& path) : b_(bytes), path_(path) {}
+  Writer(std::string_view bytes, const std::string& path)
+      : b_(bytes), words_{bytes, C3dProcessor::intel}, path_(path) {}
 
   std::string with(const std::vector<C3dEventToWrite>& events) {
     const C3dFile before = parse_c3d(b_, path_);
@@ -41,40 +45,37 @@ class Writer {
     if (!(before.rate > 0.0)) {
       fail(0, "a frame rate, expected one to time the events");
     }
-    need(0, kBlock, "a 512-byte header");
-    const std::size_t params = (u8(0) - 1) * kBlock;  // parse_c3d checked u8(0) >= 1
-    if (u8(params + 3) != 84) {
+    // parse_c3d has checked the header, the section's first 4 bytes and every entry.
+    const std::size_t params = (words_.u8(0) - 1) * kBlock;
+    if (words_.u8(params + 3) != 84) {
       fail(params + 3, "an Intel (84) processor type, expected the only format written");
     }
-    const std::size_t old_blocks = u8(params + 2);
+    const std::size_t old_blocks = words_.u8(params + 2);
     read_entries(params + 4);
-    const std::size_t header_start = u16(16);
-    // POINT:DATA_START, when it holds an int16 (parse_c3d takes it before the header's).
-    Entry* data_start = find("POINT", "DATA_START");
-    if (data_start != nullptr &&
-        (data_start->type != 2 || data_start->bytes.size() < data_start->data + 2)) {
-      data_start = nullptr;
-    }
-    const std::size_t start =
-        data_start != nullptr ? static_cast<std::size_t>(std::max<int>(0, i16_of(*data_start, 0)))
-                              : header_start;
+    // Where the data starts, as parse_c3d takes it: POINT:DATA_START, else the header's word.
+    const std::size_t header_start = words_.u16(16);
+    const C3dParameterEntry* data_start = file_->find("POINT", "DATA_START");
+    const std::optional<std::size_t> data_start_value =
+        data_start != nullptr ? c3d_count(words_, *data_start) : std::nullopt;
+    const std::size_t start = data_start_value.value_or(header_start);
     if (start == 0 || (start - 1) * kBlock < params + old_blocks * kBlock) {
       fail(16, "a data section after the parameter section's " + std::to_string(old_blocks) +
                    " blocks");
     }
 
-    // The events the file has, with all that the seven arrays hold of them.
+    // The events the file has, as parse_c3d reads them, with all that the seven arrays hold
+    // of them.
     const int group = event_group();
-    const std::vector<std::string> contexts = strings(group, "CONTEXTS");
-    const std::vector<std::string> labels = strings(group, "LABELS");
-    const std::vector<std::string> descriptions = strings(group, "DESCRIPTIONS");
-    const std::vector<double> times = numbers(group, "TIMES");
-    const std::vector<double> icons = numbers(group, "ICON_IDS");
-    const std::vector<double> flags = numbers(group, "GENERIC_FLAGS");
-    const std::vector<double> used_value = numbers(group, "USED");
+    const std::vector<std::string> contexts = strings("CONTEXTS");
+    const std::vector<std::string> labels = strings("LABELS");
+    const std::vector<std::string> descriptions = strings("DESCRIPTIONS");
+    const std::vector<double> times = numbers("TIMES");
+    const std::vector<double> icons = numbers("ICON_IDS");
+    const std::vector<double> flags = numbers("GENERIC_FLAGS");
+    const C3dParameterEntry* used_entry = file_->find("EVENT", "USED");
     const std::size_t used =
-        std::min(used_value.empty() ? times.size() / 2
-                                    : static_cast<std::size_t>(std::max(0.0, used_value[0])),
+        std::min(used_entry != nullptr ? c3d_count(words_, *used_entry).value_or(times.size() / 2)
+                                       : times.size() / 2,
                  times.size() / 2);
     const std::size_t n = used + events.size();
     if (n > kMaxC3dEvents) {
@@ -146,11 +147,12 @@ class Writer {
            "a parameter section of " + std::to_string(blocks) + " blocks, expected at most 255");
     }
     const std::size_t shift = blocks - old_blocks;
-    if (start + shift > 32767 || header_start + shift > 65535) {
-      fail(16, "a data section beyond block 32767 once moved, expected it within");
+    if (header_start + shift > 65535) {
+      fail(16, "the header's data block " + std::to_string(header_start) + " moved by " +
+                   std::to_string(shift) + ", expected one a 16-bit word holds");
     }
-    if (data_start != nullptr) {
-      set_i16(*find("POINT", "DATA_START"), static_cast<std::int16_t>(start + shift));
+    if (data_start_value) {
+      moved_data_start(*data_start, start + shift);
     }
     std::string section(b_.substr(params, 4));
     section[2] = static_cast<char>(blocks);
@@ -185,77 +187,57 @@ class Writer {
       fail(at, std::string("the file ends, expected ") + what);
     }
   }
-  std::size_t u8(std::size_t at) const {
-    need(at, 1, "a byte");
-    return static_cast<unsigned char>(b_[at]);
-  }
-  int i8(std::size_t at) const {
-    need(at, 1, "a byte");
-    return static_cast<signed char>(b_[at]);
-  }
-  std::size_t u16(std::size_t at) const {
-    need(at, 2, "a 16-bit word");
-    std::uint16_t v;
-    std::memcpy(&v, b_.data() + at, 2);
-    return v;
-  }
-  static std::int16_t i16_of(const Entry& e, std::size_t k) {
-    std::int16_t v;
-    std::memcpy(&v, e.bytes.data() + e.data + 2 * k, 2);
-    return v;
-  }
-  static void set_i16(Entry& e, std::int16_t v) { std::memcpy(&e.bytes[e.data], &v, 2); }
   static std::string raw(const void* p, std::size_t n) {
     return std::string(static_cast<const char*>(p), n);
   }
 
-  // The entries from `at` on, as parse_c3d reads them (it has read this file).
+  // POINT:DATA_START (entry `p` of the file) set to `block`, in its own type.
+  void moved_data_start(const C3dParameterEntry& p, std::size_t block) {
+    const auto e = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& x) {
+      return x.source == static_cast<std::size_t>(&p - file_->entries().data());
+    });
+    assert(e != entries_.end());
+    const std::size_t most = p.type == 1 ? 255 : p.type == 2 ? 65535 : std::size_t{1} << 24;
+    if (block > most) {
+      fail(p.data, "POINT:DATA_START moved to block " + std::to_string(block) +
+                       ", expected one its type holds (at most " + std::to_string(most) + ")");
+    }
+    if (p.type == 1) {
+      e->bytes[e->data] = static_cast<char>(block);
+    } else if (p.type == 2) {
+      const std::uint16_t v = static_cast<std::uint16_t>(block);
+      std::memcpy(&e->bytes[e->data], &v, 2);
+    } else {
+      const float v = static_cast<float>(block);  // exact: at most 2^24
+      std::memcpy(&e->bytes[e->data], &v, 4);
+    }
+  }
+
+  // The file's entries from `at` on, with the bytes each spans: up to the next entry, or to
+  // the end of its description (a length byte and that many characters) for the last.
   void read_entries(std::size_t at) {
-    for (std::size_t guard = 0; guard < 100000; ++guard) {
-      need(at, 2, "a parameter entry");
-      const std::size_t len = static_cast<std::size_t>(std::abs(i8(at)));
-      const int id = i8(at + 1);
-      if (len == 0 || id == 0) {
-        break;
+    file_.emplace(words_, at, path_);
+    const std::vector<C3dParameterEntry>& all = file_->entries();
+    for (std::size_t k = 0; k < all.size(); ++k) {
+      const C3dParameterEntry& p = all[k];
+      const std::size_t description = p.id < 0 ? p.next_at + 2 : p.data + p.bytes;
+      need(description, 1, "a description length");
+      const std::size_t end = description + 1 + words_.u8(description);
+      const std::size_t next = p.next_at + static_cast<std::size_t>(std::max(0, p.next));
+      if (p.next > 0 && next < end) {
+        fail(p.next_at, "the next entry after the end of " + quote_bytes(p.name));
       }
-      need(at + 2, len + 2, "a parameter name and offset");
+      const std::size_t entry_end = p.next > 0 ? next : end;
+      need(p.start, entry_end - p.start, "a whole parameter entry");
       Entry e;
-      e.id = id;
-      e.name_length = len;
-      e.name = std::string(b_.substr(at + 2, len));
-      std::transform(e.name.begin(), e.name.end(), e.name.begin(),
-                     [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-      const std::size_t offset_at = at + 2 + len;
-      std::int16_t next;
-      std::memcpy(&next, b_.data() + offset_at, 2);
-      std::size_t end = 0;
-      if (id < 0) {
-        end = offset_at + 3 + u8(offset_at + 2);
-      } else {
-        const std::size_t q = offset_at + 2;
-        e.type = i8(q);
-        const std::size_t nd = u8(q + 1);
-        std::size_t count = 1;
-        for (std::size_t k = 0; k < nd; ++k) {
-          e.dims.push_back(u8(q + 2 + k));
-          count *= e.dims.back();
-        }
-        const std::size_t data = q + 2 + nd;
-        const std::size_t data_bytes = count * static_cast<std::size_t>(std::abs(e.type));
-        end = data + data_bytes + 1 + u8(data + data_bytes);
-        e.data = data - at;
-      }
-      if (next > 0 && offset_at + static_cast<std::size_t>(next) < end) {
-        fail(offset_at, "the next entry after the end of " + quote_bytes(e.name));
-      }
-      const std::size_t entry_end = next > 0 ? offset_at + static_cast<std::size_t>(next) : end;
-      need(at, entry_end - at, "a whole parameter entry");
-      e.bytes = std::string(b_.substr(at, entry_end - at));
+      e.id = p.id;
+      e.name = p.name;
+      e.name_length = p.name_length();
+      e.type = p.type;
+      e.data = p.data - p.start;
+      e.bytes = std::string(b_.substr(p.start, entry_end - p.start));
+      e.source = k;
       entries_.push_back(std::move(e));
-      if (next <= 0) {
-        break;
-      }
-      at = entry_end;
     }
   }
 
@@ -267,16 +249,6 @@ class Writer {
       }
     }
     return 0;
-  }
-
-  Entry* find(const std::string& group, const std::string& name) {
-    const int g = group_number(group);
-    for (Entry& e : entries_) {
-      if (g != 0 && e.id == g && e.name == name) {
-        return &e;
-      }
-    }
-    return nullptr;
   }
 
   // The EVENT group's number, the group made when the file has none.
@@ -309,7 +281,6 @@ class Writer {
     e.name = name;
     e.name_length = name.size();
     e.type = type;
-    e.dims = dims;
     e.bytes = std::string(1, static_cast<char>(name.size())) + static_cast<char>(group) + name +
               std::string(2, '\0') + static_cast<char>(type) + static_cast<char>(dims.size());
     for (const std::size_t d : dims) {
@@ -337,53 +308,14 @@ class Writer {
     return parameter(group, name, -1, {width, values.size()}, data);
   }
 
-  // A character parameter's strings, trimmed; empty when absent.
-  std::vector<std::string> strings(int group, const std::string& name) const {
-    for (const Entry& e : entries_) {
-      if (e.id != group || e.name != name || e.type != -1 || e.dims.empty()) {
-        continue;
-      }
-      const std::size_t width = e.dims[0];
-      std::size_t count = 1;
-      for (std::size_t k = 1; k < e.dims.size(); ++k) {
-        count *= e.dims[k];
-      }
-      std::vector<std::string> out;
-      for (std::size_t k = 0; k < count && width > 0; ++k) {
-        std::string s = e.bytes.substr(e.data + k * width, width);
-        while (!s.empty() && (s.back() == ' ' || s.back() == '\0')) {
-          s.pop_back();
-        }
-        out.push_back(std::move(s));
-      }
-      return out;
-    }
-    return {};
+  // EVENT parameter `name`'s strings or numbers, as parse_c3d reads them; empty when absent.
+  std::vector<std::string> strings(const std::string& name) const {
+    const C3dParameterEntry* p = file_->find("EVENT", name);
+    return p == nullptr ? std::vector<std::string>{} : c3d_strings(words_, *p);
   }
-
-  // An int16 or float parameter's values (Intel); empty when absent.
-  std::vector<double> numbers(int group, const std::string& name) const {
-    for (const Entry& e : entries_) {
-      if (e.id != group || e.name != name || (e.type != 2 && e.type != 4)) {
-        continue;
-      }
-      std::size_t count = 1;
-      for (const std::size_t d : e.dims) {
-        count *= d;
-      }
-      std::vector<double> out;
-      for (std::size_t k = 0; k < count; ++k) {
-        if (e.type == 2) {
-          out.push_back(i16_of(e, k));
-        } else {
-          float f;
-          std::memcpy(&f, e.bytes.data() + e.data + 4 * k, 4);
-          out.push_back(f);
-        }
-      }
-      return out;
-    }
-    return {};
+  std::vector<double> numbers(const std::string& name) const {
+    const C3dParameterEntry* p = file_->find("EVENT", name);
+    return p == nullptr ? std::vector<double>{} : c3d_numbers(words_, *p);
   }
 
   static bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
@@ -411,8 +343,10 @@ class Writer {
   }
 
   std::string_view b_;
+  C3dWords words_;
   const std::string& path_;
-  std::vector<Entry> entries_;
+  std::optional<C3dParameters> file_;  // the file's entries, as read
+  std::vector<Entry> entries_;         // the entries to write
 };
 
 }  // namespace

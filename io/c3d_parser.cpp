@@ -4,11 +4,11 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
-#include <map>
 #include <optional>
 #include <string>
 
 #include "io/c3d_file.hpp"
+#include "io/c3d_parameters.hpp"
 #include "io/coordinate_limit.hpp"
 #include "io/file_bytes.hpp"
 #include "io/input_error.hpp"
@@ -18,8 +18,6 @@ namespace stillpoint {
 namespace {
 
 constexpr std::size_t kBlock = 512;
-
-enum class Processor { intel, dec, mips };
 
 // Where a file's frames are and how their words are written: floating-point (scale < 0,
 // positions in the file's units) or integers (times the scale); per frame, for each point x,
@@ -37,19 +35,10 @@ struct DataLayout {
   std::size_t analog_at(std::size_t f) const { return frame_at(f) + 4 * points * word; }
 };
 
-// One parameter as stored: its type (-1 char, 1 byte, 2 int16, 4 float), dimensions and
-// the offset and size of its data in the file.
-struct Parameter {
-  int type = 0;
-  std::vector<std::size_t> dims;
-  std::size_t data = 0;
-  std::size_t bytes = 0;
-};
-
 class Reader {
  public:
   Reader(std::string_view bytes, const std::string& path, bool rate_given)
-      : b_(bytes), path_(path), rate_given_(rate_given) {}
+      : b_(bytes), path_(path), rate_given_(rate_given), w_{bytes, C3dProcessor::intel} {}
 
   C3dFile parse() {
     C3dFile out;
@@ -69,8 +58,10 @@ class Reader {
       fail(params + 3,
            "a processor type of 84 (Intel), 85 (DEC) or 86 (MIPS), found " + std::to_string(proc));
     }
-    proc_ = proc == 84 ? Processor::intel : proc == 85 ? Processor::dec : Processor::mips;
-    read_parameters(params + 4);
+    w_.processor = proc == 84   ? C3dProcessor::intel
+                   : proc == 85 ? C3dProcessor::dec
+                                : C3dProcessor::mips;
+    params_.emplace(w_, params + 4, path_);
 
     std::size_t points = u16(2);
     if (const auto used = integer("POINT", "USED")) {
@@ -141,7 +132,7 @@ class Reader {
 
  private:
   [[noreturn]] void fail(std::size_t at, const std::string& expected) const {
-    throw InputError(path_, 0, "at byte " + std::to_string(at) + ": expected " + expected);
+    fail_c3d(path_, at, expected);
   }
 
   void need(std::size_t at, std::size_t n, const std::string& what) const {
@@ -150,115 +141,18 @@ class Reader {
     }
   }
 
-  int u8(std::size_t at) const { return static_cast<unsigned char>(b_[at]); }
-  int i8(std::size_t at) const { return static_cast<signed char>(b_[at]); }
+  int u8(std::size_t at) const { return w_.u8(at); }
+  std::uint16_t u16(std::size_t at) const { return w_.u16(at); }
+  std::int16_t i16(std::size_t at) const { return w_.i16(at); }
+  double f32(std::size_t at) const { return w_.f32(at); }
 
-  std::uint16_t u16(std::size_t at) const {
-    const auto lo = static_cast<std::uint16_t>(u8(at)), hi = static_cast<std::uint16_t>(u8(at + 1));
-    return proc_ == Processor::mips ? static_cast<std::uint16_t>(lo << 8 | hi)
-                                    : static_cast<std::uint16_t>(hi << 8 | lo);
-  }
-  std::int16_t i16(std::size_t at) const { return static_cast<std::int16_t>(u16(at)); }
-
-  double f32(std::size_t at) const {
-    std::uint32_t bits = 0;
-    const auto byte = [&](std::size_t k) { return static_cast<std::uint32_t>(u8(at + k)); };
-    if (proc_ == Processor::mips) {
-      bits = byte(0) << 24 | byte(1) << 16 | byte(2) << 8 | byte(3);
-    } else if (proc_ == Processor::dec) {
-      // VAX F-float: the two 16-bit halves swapped, and an exponent bias 2 more than IEEE's.
-      bits = byte(1) << 24 | byte(0) << 16 | byte(3) << 8 | byte(2);
-    } else {
-      bits = byte(3) << 24 | byte(2) << 16 | byte(1) << 8 | byte(0);
-    }
-    float f = 0.0f;
-    std::memcpy(&f, &bits, sizeof f);
-    return proc_ == Processor::dec ? static_cast<double>(f) / 4.0 : static_cast<double>(f);
-  }
-
-  // The groups and parameters from `at` on: an entry is a name length (negative: locked), a
-  // group id (negative for a group), the name, and the signed 16-bit offset of the next entry
-  // from that offset's own position (0 for the last).
-  void read_parameters(std::size_t at) {
-    std::map<int, std::string> group_names;
-    struct Pending {
-      int group;
-      std::string name;
-      Parameter p;
-    };
-    std::vector<Pending> pending;
-    for (std::size_t guard = 0; guard < 100000; ++guard) {
-      need(at, 2, "a parameter entry");
-      const int len = std::abs(i8(at));
-      const int id = i8(at + 1);
-      if (len == 0 || id == 0) {
-        break;
-      }
-      need(at + 2, static_cast<std::size_t>(len) + 2, "a parameter name and offset");
-      std::string name(b_.substr(at + 2, static_cast<std::size_t>(len)));
-      std::transform(name.begin(), name.end(), name.begin(),
-                     [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-      const std::size_t offset_at = at + 2 + static_cast<std::size_t>(len);
-      const int next = i16(offset_at);
-      if (id < 0) {
-        group_names[-id] = name;
-      } else {
-        Parameter p;
-        std::size_t q = offset_at + 2;
-        need(q, 2, "a parameter's type and dimension count");
-        p.type = i8(q);
-        if (p.type != -1 && p.type != 1 && p.type != 2 && p.type != 4) {
-          fail(q, "a parameter type of -1, 1, 2 or 4 for " + quote_bytes(name) + ", found " +
-                      std::to_string(p.type));
-        }
-        const std::size_t ndims = static_cast<std::size_t>(u8(q + 1));
-        need(q + 2, ndims, "the dimensions of " + quote_bytes(name));
-        std::size_t count = 1;
-        for (std::size_t k = 0; k < ndims; ++k) {
-          p.dims.push_back(static_cast<std::size_t>(u8(q + 2 + k)));
-          count *= p.dims.back();
-        }
-        p.data = q + 2 + ndims;
-        p.bytes = count * static_cast<std::size_t>(std::abs(p.type));
-        need(p.data, p.bytes, "the data of " + quote_bytes(name));
-        pending.push_back({id, name, p});
-      }
-      if (next <= 0) {
-        break;
-      }
-      at = offset_at + static_cast<std::size_t>(next);
-    }
-    for (Pending& e : pending) {
-      const auto g = group_names.find(e.group);
-      if (g != group_names.end()) {
-        params_[g->second + ":" + e.name] = e.p;
-      }
-    }
-  }
-
-  const Parameter* find(const std::string& group, const std::string& name) const {
-    const auto it = params_.find(group + ":" + name);
-    return it == params_.end() ? nullptr : &it->second;
+  const C3dParameterEntry* find(const std::string& group, const std::string& name) const {
+    return params_->find(group, name);
   }
 
   std::optional<std::size_t> integer(const std::string& group, const std::string& name) const {
-    const Parameter* p = find(group, name);
-    if (p == nullptr || p->bytes == 0) {
-      return std::nullopt;
-    }
-    if (p->type == 2) {
-      return static_cast<std::size_t>(u16(p->data));  // counts are written unsigned
-    }
-    if (p->type == 1) {
-      return static_cast<std::size_t>(u8(p->data));
-    }
-    if (p->type == 4) {
-      const double v = f32(p->data);
-      if (v >= 0.0 && v < 4e9) {
-        return static_cast<std::size_t>(v);
-      }
-    }
-    return std::nullopt;
+    const C3dParameterEntry* p = find(group, name);
+    return p == nullptr ? std::nullopt : c3d_count(w_, *p);
   }
 
   // A scalar parameter (the first value of an int16 or float array).
@@ -273,7 +167,7 @@ class Reader {
   }
 
   std::optional<std::string> text(const std::string& group, const std::string& name) const {
-    const Parameter* p = find(group, name);
+    const C3dParameterEntry* p = find(group, name);
     if (p == nullptr || p->type != -1) {
       return std::nullopt;
     }
@@ -284,22 +178,9 @@ class Reader {
     return std::string(trim_blank(s, [](char c) { return c == ' ' || c == '\0' || c == '\t'; }));
   }
 
-  // A character array of strings: dims[0] characters each, dims[1] of them (fewer when a
-  // further dimension is 0 and the parameter holds no bytes: dims 8 x 6 x 0 held none, and
-  // were read past the parameter's data, found by fuzzing).
   std::vector<std::string> strings(const std::string& group, const std::string& name) const {
-    std::vector<std::string> out;
-    const Parameter* p = find(group, name);
-    if (p == nullptr || p->type != -1 || p->dims.empty() || p->dims[0] == 0) {
-      return out;
-    }
-    const std::size_t width = p->dims[0];
-    const std::size_t count =
-        std::min(p->dims.size() > 1 ? p->dims[1] : std::size_t{1}, p->bytes / width);
-    for (std::size_t k = 0; k < count; ++k) {
-      out.push_back(trimmed(b_.substr(p->data + k * width, width)));
-    }
-    return out;
+    const C3dParameterEntry* p = find(group, name);
+    return p == nullptr ? std::vector<std::string>{} : c3d_strings(w_, *p);
   }
 
   std::vector<std::string> labels(std::size_t points) const {
@@ -351,19 +232,9 @@ class Reader {
     }
   }
 
-  // An array parameter's values as doubles (int16 or float), empty when absent.
   std::vector<double> values(const std::string& group, const std::string& name) const {
-    std::vector<double> out;
-    const Parameter* p = find(group, name);
-    if (p == nullptr || (p->type != 2 && p->type != 4)) {
-      return out;
-    }
-    const std::size_t size = static_cast<std::size_t>(p->type);
-    for (std::size_t k = 0; k < p->bytes / size; ++k) {
-      out.push_back(p->type == 4 ? f32(p->data + 4 * k)
-                                 : static_cast<double>(i16(p->data + 2 * k)));
-    }
-    return out;
+    const C3dParameterEntry* p = find(group, name);
+    return p == nullptr ? std::vector<double>{} : c3d_numbers(w_, *p);
   }
 
   // The labelled events (C3dFile::events).
@@ -393,7 +264,7 @@ class Reader {
     const std::size_t samples = data.analog_words / channels;
     const std::vector<double> kinds = values("FORCE_PLATFORM", "TYPE");
     const std::vector<double> table = values("FORCE_PLATFORM", "CHANNEL");
-    const Parameter* channel_param = find("FORCE_PLATFORM", "CHANNEL");
+    const C3dParameterEntry* channel_param = find("FORCE_PLATFORM", "CHANNEL");
     const std::size_t rows =
         channel_param != nullptr && !channel_param->dims.empty() ? channel_param->dims[0] : 0;
     // Type 4: FORCE_PLATFORM:CAL_MATRIX, 6 x 6 per plate with the row index varying fastest,
@@ -456,8 +327,8 @@ class Reader {
   std::string_view b_;
   const std::string& path_;
   bool rate_given_ = false;
-  Processor proc_ = Processor::intel;
-  std::map<std::string, Parameter> params_;
+  C3dWords w_;
+  std::optional<C3dParameters> params_;
 };
 
 }  // namespace

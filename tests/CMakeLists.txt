@@ -27,6 +27,7 @@ add_executable(stillpoint_tests
   io/bvh_parser_test.cpp
   io/c3d_event_writer_test.cpp
   io/c3d_objects_test.cpp
+  io/c3d_parameters_test.cpp
   io/c3d_parser_test.cpp
   io/trc_parser_test.cpp
   io/acclaim_test.cpp

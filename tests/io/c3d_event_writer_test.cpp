@@ -12,6 +12,7 @@
 
 #include "c3d_test_file.hpp"
 #include "io/c3d_file.hpp"
+#include "io/c3d_parameters.hpp"
 #include "io/file_bytes.hpp"
 #include "io/input_error.hpp"
 #include "io/report_summary.hpp"
@@ -147,6 +148,64 @@ TEST(C3dEventWriter, FilesItCannotWriteAreAnError) {
     EXPECT_NE(e.message().find("an Intel (84) processor type"), std::string::npos);
   }
   EXPECT_THROW(c3d_with_events("not a C3D file", "x.c3d", {}), InputError);
+}
+
+// 200 events with descriptions long enough that the parameters outgrow their blocks.
+std::vector<C3dEventToWrite> many_events() {
+  std::vector<C3dEventToWrite> many;
+  for (std::size_t k = 0; k < 200; ++k) {
+    many.push_back({k % 2 ? "Right" : "Left", "Foot Strike",
+                    "stillpoint: a description long enough to need blocks " + std::to_string(k),
+                    k % 100});
+  }
+  return many;
+}
+
+// POINT:DATA_START of a written file, as the reader counts it.
+std::size_t data_start_parameter(const std::string& c3d) {
+  const C3dWords words{c3d, C3dProcessor::intel};
+  const C3dParameters params(words, (static_cast<unsigned char>(c3d[0]) - 1) * 512 + 4, "w.c3d");
+  const C3dParameterEntry* p = params.find("POINT", "DATA_START");
+  return p != nullptr ? c3d_count(words, *p).value_or(0) : 0;
+}
+
+// POINT:DATA_START is a count, read unsigned as the reader does: data from block 33 000 on
+// (beyond a signed 16-bit word) moves, and the parameter follows it in its own type.
+TEST(C3dEventWriter, TheDataStartParameterMovesInItsOwnType) {
+  for (const int type : {2, 4}) {
+    test::C3dSpec spec = two_markers();
+    spec.data_start_type = type;
+    spec.spare_blocks = 33000;
+    const std::string original = test::c3d_file(spec);
+    ASSERT_GT(data_block(original), 32767u);
+    ASSERT_EQ(data_start_parameter(original), data_block(original));
+    const std::string written = c3d_with_events(original, "far.c3d", many_events());
+    const std::size_t moved = (written.size() - original.size()) / 512;
+    ASSERT_GT(moved, 0u) << type;
+    EXPECT_EQ(data_block(written), data_block(original) + moved) << type;
+    EXPECT_EQ(data_start_parameter(written), data_block(written)) << type;
+    const C3dFile after = parse_c3d(written, "far.c3d");
+    expect_same_points(parse_c3d(original, "far.c3d"), after);
+    EXPECT_EQ(after.events.size(), 200u) << type;
+  }
+  // A byte holds blocks up to 255: data at block 255 cannot move.
+  test::C3dSpec spec = two_markers();
+  spec.data_start_type = 1;
+  spec.spare_blocks = 252;
+  const std::string original = test::c3d_file(spec);
+  ASSERT_EQ(data_start_parameter(original), 255u);
+  try {
+    c3d_with_events(original, "byte.c3d", many_events());
+    ADD_FAILURE() << "a data start of 256 blocks written in a byte";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message().find("POINT:DATA_START moved to block 2"), std::string::npos)
+        << e.message();
+    EXPECT_NE(e.message().find("expected one its type holds (at most 255)"), std::string::npos);
+  }
+  // One event fits the blocks there are: nothing moves.
+  const std::string one = c3d_with_events(original, "byte.c3d", {{"Left", "Foot Off", "", 3}});
+  EXPECT_EQ(one.size(), original.size());
+  EXPECT_EQ(parse_c3d(one, "byte.c3d").events.size(), 1u);
 }
 
 // The shared gait walk: its 17 labelled events and the strikes and offs found, read back as a

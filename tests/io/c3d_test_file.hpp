@@ -3,7 +3,7 @@
 // MIPS format, floating-point or integer. Analog data is `analog_words` words per frame: the
 // frame's `analog` values, or zeros; with `analog_channels`, the ANALOG group is written too,
 // with `plate_type` one force plate on `plate_channels` (1-based), and with `event_times` the
-// EVENT group.
+// EVENT group. The data starts `spare_blocks` after the parameters.
 
 #include <cmath>
 #include <cstdint>
@@ -36,6 +36,9 @@ struct C3dSpec {
   std::vector<std::string> event_labels;
   std::vector<double> event_times;
   int event_used = -1;
+  // POINT:DATA_START written, as this type (1 byte, 2 int16, 4 float), when not 0.
+  int data_start_type = 0;
+  std::size_t spare_blocks = 1;  // empty blocks between the parameters and the data
 };
 
 class C3dBytes {
@@ -147,6 +150,14 @@ inline std::string c3d_file(const C3dSpec& s) {
   if (!s.angles.empty()) {
     strings("ANGLES", s.angles);
   }
+  // Its value once the parameters' size is known: a placeholder of its size now.
+  const std::size_t data_start_size = s.data_start_type == 4 ? 4 : s.data_start_type;
+  std::size_t data_start_at = 0;
+  if (s.data_start_type != 0) {
+    c3d_parameter(p, group_id, "DATA_START", s.data_start_type, {},
+                  std::string(data_start_size, '\0'));
+    data_start_at = p.bytes.size() - 1 - data_start_size;
+  }
   if (s.analog_channels > 0) {
     group("ANALOG");
     const int n = static_cast<int>(s.analog_channels);
@@ -188,7 +199,18 @@ inline std::string c3d_file(const C3dSpec& s) {
   p.pad_to_block();
   const std::size_t param_blocks = p.bytes.size() / 512;
   p.bytes[2] = static_cast<char>(param_blocks);
-  const std::size_t data_start = 2 + param_blocks + 1;  // 1-based block numbers
+  const std::size_t data_start = 2 + param_blocks + s.spare_blocks;  // 1-based block numbers
+  if (s.data_start_type != 0) {
+    C3dBytes v(s.processor);
+    if (s.data_start_type == 1) {
+      v.u8(static_cast<int>(data_start));
+    } else if (s.data_start_type == 2) {
+      v.i16(static_cast<int>(data_start));
+    } else {
+      v.f32(static_cast<double>(data_start));
+    }
+    p.bytes.replace(data_start_at, data_start_size, v.bytes);
+  }
 
   C3dBytes h(s.processor);
   h.u8(2), h.u8(0x50);
@@ -229,7 +251,7 @@ inline std::string c3d_file(const C3dSpec& s) {
   }
   std::string out = h.bytes;  // block 1; the parameters from block 2
   out += p.bytes;
-  out += std::string(512, '\0');  // a spare block before the data
+  out += std::string(512 * s.spare_blocks, '\0');  // spare blocks before the data
   out += d.bytes;
   return out;
 }
