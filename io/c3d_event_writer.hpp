@@ -28,12 +28,14 @@ constexpr std::size_t kMaxC3dEvents = 255;
 // were, then `events`, timed at the file's rate from its capture's first frame (EVENT:TIMES,
 // minutes and seconds), with icon 0 and flag 0. Every other parameter and every byte of the
 // data section are kept; the data section moves by whole 512-byte blocks when the parameter
-// section grows, and the header's data block number and POINT:DATA_START follow it. The
-// result is read back (parse_c3d) and checked to hold the same points on every frame and the
-// events. With no events to add, the file as it is. Throws InputError naming `path` for a file
-// it cannot read, and with events to add for one of the DEC or MIPS processor formats (only
-// Intel's is written), with no frame rate, or that would hold more than kMaxC3dEvents events or
-// a data section beyond block 32767.
+// section grows, and the header's data block number and POINT:DATA_START (in its own type:
+// a byte, an int16 read unsigned, a float) follow it. The existing events are those parse_c3d
+// reads. The result is read back (parse_c3d) and checked to hold the same points on every
+// frame and the events. With no events to add, the file as it is. Throws InputError naming
+// `path` for a file it cannot read, and with events to add for one of the DEC or MIPS
+// processor formats (only Intel's is written), with no frame rate, or that would hold more
+// than kMaxC3dEvents events or a data block number beyond what the header's word or
+// DATA_START's type holds (65 535; 255 for a byte).
 std::string c3d_with_events(std::string_view bytes, const std::string& path,
                             const std::vector<C3dEventToWrite>& events);
 
