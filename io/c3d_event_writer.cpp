@@ -45,11 +45,10 @@ class Writer {
     if (!(before.rate > 0.0)) {
       fail(0, "a frame rate, expected one to time the events");
     }
-    // parse_c3d has checked the header, the section's first 4 bytes and every entry.
+    // parse_c3d has checked the header, the section's first 4 bytes (a processor type of 84,
+    // 85 or 86) and every entry.
     const std::size_t params = (words_.u8(0) - 1) * kBlock;
-    if (words_.u8(params + 3) != 84) {
-      fail(params + 3, "an Intel (84) processor type, expected the only format written");
-    }
+    words_.processor = static_cast<C3dProcessor>(words_.u8(params + 3) - 84);
     const std::size_t old_blocks = words_.u8(params + 2);
     read_entries(params + 4);
     // Where the data starts, as parse_c3d takes it: POINT:DATA_START, else the header's word.
@@ -85,22 +84,42 @@ class Writer {
     const auto at = [](const std::vector<std::string>& v, std::size_t k) {
       return k < v.size() ? v[k] : std::string();
     };
+    // The file's own events' times, icons and flags keep their bytes when the array is of
+    // the type written (floats for times, int16 for the others); otherwise their values are
+    // written in that type (an icon that is no int16 as 0).
+    const std::string_view time_bytes = array_bytes("TIMES", 4);
+    const std::string_view icon_bytes = array_bytes("ICON_IDS", 2);
+    const std::string_view flag_bytes = array_bytes("GENERIC_FLAGS", 2);
+    const auto word_of = [&](std::string_view stored, const std::vector<double>& values,
+                             std::size_t k) {
+      if (2 * k + 2 <= stored.size()) {
+        return std::string(stored.substr(2 * k, 2));
+      }
+      const double v = k < values.size() ? values[k] : 0.0;
+      const bool int16 = v >= -32768.0 && v <= 32767.0;
+      return c3d_word(words_.processor,
+                      static_cast<std::uint16_t>(int16 ? static_cast<std::int16_t>(v) : 0));
+    };
     std::vector<std::string> new_contexts, new_labels, new_descriptions;
-    std::vector<float> new_times;
-    std::vector<std::int16_t> new_icons, new_flags;
+    std::string new_times, new_icons, new_flags;
     for (std::size_t k = 0; k < used; ++k) {
       new_contexts.push_back(at(contexts, k));
       new_labels.push_back(at(labels, k));
       new_descriptions.push_back(at(descriptions, k));
-      new_times.push_back(static_cast<float>(times[2 * k]));
-      new_times.push_back(static_cast<float>(times[2 * k + 1]));
-      new_icons.push_back(static_cast<std::int16_t>(k < icons.size() ? icons[k] : 0));
-      new_flags.push_back(static_cast<std::int16_t>(k < flags.size() ? flags[k] : 0));
+      new_times += time_bytes.empty()
+                       ? c3d_float(words_.processor, static_cast<float>(times[2 * k])) +
+                             c3d_float(words_.processor, static_cast<float>(times[2 * k + 1]))
+                       : std::string(time_bytes.substr(8 * k, 8));
+      new_icons += word_of(icon_bytes, icons, k);
+      new_flags += word_of(flag_bytes, flags, k);
     }
     for (const C3dEventToWrite& e : events) {
       // Seconds from the capture's frame 1, as the reader takes them (take_loader.cpp).
-      const double t = static_cast<double>(before.first_frame + e.frame - 1) / before.rate;
-      const double minutes = std::floor(t / 60.0);
+      // (A file may number its first frame 0: that frame is then 1 / rate before frame 1.)
+      const double t =
+          (static_cast<double>(before.first_frame) + static_cast<double>(e.frame) - 1.0) /
+          before.rate;
+      const double minutes = std::trunc(t / 60.0);  // seconds of the sign of t, below 60
       if (!(std::abs(minutes) < 1e30)) {  // a float, and seconds below a minute, hold it
         std::ostringstream what;
         what << "an event time of " << t << " s at " << before.rate
@@ -110,10 +129,10 @@ class Writer {
       new_contexts.push_back(e.context);
       new_labels.push_back(e.label);
       new_descriptions.push_back(e.description);
-      new_times.push_back(static_cast<float>(minutes));
-      new_times.push_back(static_cast<float>(t - 60.0 * minutes));
-      new_icons.push_back(0);
-      new_flags.push_back(0);
+      new_times += c3d_float(words_.processor, static_cast<float>(minutes));
+      new_times += c3d_float(words_.processor, static_cast<float>(t - 60.0 * minutes));
+      new_icons += c3d_word(words_.processor, 0);
+      new_flags += c3d_word(words_.processor, 0);
     }
     const std::vector<std::string> replaced = {"USED",  "CONTEXTS", "LABELS",       "DESCRIPTIONS",
                                                "TIMES", "ICON_IDS", "GENERIC_FLAGS"};
@@ -124,17 +143,14 @@ class Writer {
                                                replaced.end();
                                   }),
                    entries_.end());
-    const std::int16_t count = static_cast<std::int16_t>(n);
-    entries_.push_back(parameter(group, "USED", 2, {}, raw(&count, 2)));
+    entries_.push_back(
+        parameter(group, "USED", 2, {}, c3d_word(words_.processor, static_cast<std::uint16_t>(n))));
     entries_.push_back(text_parameter(group, "CONTEXTS", new_contexts));
     entries_.push_back(text_parameter(group, "LABELS", new_labels));
     entries_.push_back(text_parameter(group, "DESCRIPTIONS", new_descriptions));
-    entries_.push_back(
-        parameter(group, "TIMES", 4, {2, n}, raw(new_times.data(), 4 * new_times.size())));
-    entries_.push_back(
-        parameter(group, "ICON_IDS", 2, {n}, raw(new_icons.data(), 2 * new_icons.size())));
-    entries_.push_back(
-        parameter(group, "GENERIC_FLAGS", 2, {n}, raw(new_flags.data(), 2 * new_flags.size())));
+    entries_.push_back(parameter(group, "TIMES", 4, {2, n}, new_times));
+    entries_.push_back(parameter(group, "ICON_IDS", 2, {n}, new_icons));
+    entries_.push_back(parameter(group, "GENERIC_FLAGS", 2, {n}, new_flags));
 
     // The parameter section anew; the data moves by as many blocks as it grew.
     std::size_t size = 4;
@@ -163,14 +179,14 @@ class Writer {
         fail(params,
              "a parameter of " + std::to_string(e.bytes.size()) + " bytes, expected at most 32767");
       }
-      const std::int16_t v = static_cast<std::int16_t>(next);
-      std::memcpy(&e.bytes[2 + e.name_length], &v, 2);
+      e.bytes.replace(2 + e.name_length, 2,
+                      c3d_word(words_.processor, static_cast<std::uint16_t>(next)));
       section += e.bytes;
     }
     section.resize(blocks * kBlock, '\0');
     std::string out(b_.substr(0, params));
-    const std::uint16_t header_block = static_cast<std::uint16_t>(header_start + shift);
-    std::memcpy(&out[16], &header_block, 2);
+    out.replace(16, 2,
+                c3d_word(words_.processor, static_cast<std::uint16_t>(header_start + shift)));
     out += section;
     out += b_.substr(params + old_blocks * kBlock);
     check(before, parse_c3d(out, path_), events.size());
@@ -187,8 +203,10 @@ class Writer {
       fail(at, std::string("the file ends, expected ") + what);
     }
   }
-  static std::string raw(const void* p, std::size_t n) {
-    return std::string(static_cast<const char*>(p), n);
+  // The bytes of EVENT array `name` when the file has it of type `type`; empty otherwise.
+  std::string_view array_bytes(const std::string& name, int type) const {
+    const C3dParameterEntry* p = file_->find("EVENT", name);
+    return p != nullptr && p->type == type ? b_.substr(p->data, p->bytes) : std::string_view();
   }
 
   // POINT:DATA_START (entry `p` of the file) set to `block`, in its own type.
@@ -205,11 +223,9 @@ class Writer {
     if (p.type == 1) {
       e->bytes[e->data] = static_cast<char>(block);
     } else if (p.type == 2) {
-      const std::uint16_t v = static_cast<std::uint16_t>(block);
-      std::memcpy(&e->bytes[e->data], &v, 2);
-    } else {
-      const float v = static_cast<float>(block);  // exact: at most 2^24
-      std::memcpy(&e->bytes[e->data], &v, 4);
+      e->bytes.replace(e->data, 2, c3d_word(words_.processor, static_cast<std::uint16_t>(block)));
+    } else {  // exact: at most 2^24
+      e->bytes.replace(e->data, 4, c3d_float(words_.processor, static_cast<float>(block)));
     }
   }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -45,6 +46,28 @@ double C3dWords::f32(std::size_t at) const {
   float f = 0.0f;
   std::memcpy(&f, &bits, sizeof f);
   return processor == C3dProcessor::dec ? static_cast<double>(f) / 4.0 : static_cast<double>(f);
+}
+
+std::string c3d_word(C3dProcessor processor, std::uint16_t v) {
+  const char lo = static_cast<char>(v & 0xff), hi = static_cast<char>(v >> 8);
+  return processor == C3dProcessor::mips ? std::string{hi, lo} : std::string{lo, hi};
+}
+
+std::string c3d_float(C3dProcessor processor, float v) {
+  assert(processor != C3dProcessor::dec || v == 0.0f ||
+         (std::isnormal(v) && std::abs(v) < 0x1p126f));
+  // DEC: the value times 4 (the exponent bias 2 more), exact for the floats asserted.
+  const float stored = processor == C3dProcessor::dec ? v * 4.0f : v;
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &stored, sizeof bits);
+  const auto byte = [&](int shift) { return static_cast<char>((bits >> shift) & 0xff); };
+  if (processor == C3dProcessor::mips) {
+    return {byte(24), byte(16), byte(8), byte(0)};
+  }
+  if (processor == C3dProcessor::dec) {
+    return {byte(16), byte(24), byte(0), byte(8)};
+  }
+  return {byte(0), byte(8), byte(16), byte(24)};
 }
 
 void fail_c3d(const std::string& path, std::size_t at, const std::string& expected) {

@@ -31,6 +31,13 @@ struct C3dWords {
   double f32(std::size_t at) const;
 };
 
+// The bytes of a 16-bit word and of a float as `processor` writes them: the inverses of
+// C3dWords::u16 (and i16, for the word's bits) and C3dWords::f32. A DEC float is `v` as a
+// VAX F-float, which holds no infinity, NaN or subnormal: `v` must be a normal float of
+// magnitude below 2^126, or 0.
+std::string c3d_word(C3dProcessor processor, std::uint16_t v);
+std::string c3d_float(C3dProcessor processor, float v);
+
 // One entry: a group (id < 0, its number -id) or a parameter of group number id (id > 0).
 struct C3dParameterEntry {
   int id = 0;

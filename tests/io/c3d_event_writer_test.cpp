@@ -23,9 +23,13 @@
 namespace stillpoint {
 namespace {
 
-// Two markers over 100 frames at 100 Hz, numbered from 10 in the file, one unseen on frame 3.
-test::C3dSpec two_markers() {
+constexpr int kProcessors[] = {84, 85, 86};  // Intel, DEC, MIPS
+
+// Two markers over 100 frames at 100 Hz, numbered from 10 in the file, one unseen on frame 3,
+// in the format of `processor`.
+test::C3dSpec two_markers(int processor = 84) {
   test::C3dSpec s;
+  s.processor = processor;
   s.labels = {"LHEE", "RHEE"};
   s.first_frame = 10;
   for (int f = 0; f < 100; ++f) {
@@ -35,10 +39,15 @@ test::C3dSpec two_markers() {
   return s;
 }
 
+// The words of a C3D file, in its processor's format.
+C3dWords words_of(const std::string& c3d) {
+  const std::size_t params = (static_cast<unsigned char>(c3d[0]) - 1) * 512;
+  return {c3d, static_cast<C3dProcessor>(static_cast<unsigned char>(c3d[params + 3]) - 84)};
+}
+
 // The header's data section block number (1-based).
 std::size_t data_block(const std::string& c3d) {
-  return static_cast<unsigned char>(c3d[16]) |
-         static_cast<std::size_t>(static_cast<unsigned char>(c3d[17])) << 8;
+  return words_of(c3d).u16(16);
 }
 
 void expect_same_points(const C3dFile& a, const C3dFile& b) {
@@ -51,32 +60,35 @@ void expect_same_points(const C3dFile& a, const C3dFile& b) {
 }
 
 TEST(C3dEventWriter, EventsComeAfterTheFilesOwnTimedFromTheCapturesFirstFrame) {
-  test::C3dSpec spec = two_markers();
-  spec.event_contexts = {"Left"};
-  spec.event_labels = {"Foot Strike"};
-  spec.event_times = {0.0, 0.2};
-  const std::string original = test::c3d_file(spec);
-  const std::string written = c3d_with_events(original, "walk.c3d",
-                                              {{"Right", "Foot Strike", "stillpoint: RFOOT", 5},
-                                               {"Right", "Foot Off", "stillpoint: RFOOT", 50}});
-  const C3dFile before = parse_c3d(original, "walk.c3d");
-  const C3dFile after = parse_c3d(written, "walk.c3d");
-  expect_same_points(before, after);
-  ASSERT_EQ(after.events.size(), 3u);
-  EXPECT_EQ(after.events[0].context, "Left");
-  EXPECT_EQ(after.events[0].label, "Foot Strike");
-  EXPECT_NEAR(after.events[0].time, 0.2, 1e-7);
-  // Frame 5 of the file is its frame number 15, 0.14 s after the capture's frame 1.
-  EXPECT_EQ(after.events[1].context, "Right");
-  EXPECT_EQ(after.events[1].label, "Foot Strike");
-  EXPECT_NEAR(after.events[1].time, 0.14, 1e-7);
-  EXPECT_EQ(after.events[2].label, "Foot Off");
-  EXPECT_NEAR(after.events[2].time, 0.59, 1e-7);
-  // The parameters fit the blocks they had: the data section did not move, nor change.
-  ASSERT_EQ(written.size(), original.size());
-  const std::size_t data = (data_block(original) - 1) * 512;
-  EXPECT_EQ(data_block(written), data_block(original));
-  EXPECT_TRUE(written.compare(data, std::string::npos, original, data) == 0);
+  for (const int processor : kProcessors) {
+    SCOPED_TRACE(processor);
+    test::C3dSpec spec = two_markers(processor);
+    spec.event_contexts = {"Left"};
+    spec.event_labels = {"Foot Strike"};
+    spec.event_times = {0.0, 0.2};
+    const std::string original = test::c3d_file(spec);
+    const std::string written = c3d_with_events(original, "walk.c3d",
+                                                {{"Right", "Foot Strike", "stillpoint: RFOOT", 5},
+                                                 {"Right", "Foot Off", "stillpoint: RFOOT", 50}});
+    const C3dFile before = parse_c3d(original, "walk.c3d");
+    const C3dFile after = parse_c3d(written, "walk.c3d");
+    expect_same_points(before, after);
+    ASSERT_EQ(after.events.size(), 3u);
+    EXPECT_EQ(after.events[0].context, "Left");
+    EXPECT_EQ(after.events[0].label, "Foot Strike");
+    EXPECT_NEAR(after.events[0].time, 0.2, 1e-7);
+    // Frame 5 of the file is its frame number 15, 0.14 s after the capture's frame 1.
+    EXPECT_EQ(after.events[1].context, "Right");
+    EXPECT_EQ(after.events[1].label, "Foot Strike");
+    EXPECT_NEAR(after.events[1].time, 0.14, 1e-7);
+    EXPECT_EQ(after.events[2].label, "Foot Off");
+    EXPECT_NEAR(after.events[2].time, 0.59, 1e-7);
+    // The parameters fit the blocks they had: the data section did not move, nor change.
+    ASSERT_EQ(written.size(), original.size());
+    const std::size_t data = (data_block(original) - 1) * 512;
+    EXPECT_EQ(data_block(written), data_block(original));
+    EXPECT_TRUE(written.compare(data, std::string::npos, original, data) == 0);
+  }
 }
 
 TEST(C3dEventWriter, AFileWithoutEventsGetsAnEventGroup) {
@@ -91,34 +103,64 @@ TEST(C3dEventWriter, AFileWithoutEventsGetsAnEventGroup) {
   expect_same_points(parse_c3d(original, "walk.c3d"), after);
 }
 
-// Many events outgrow the parameter section's blocks: the data moves by whole blocks, and the
-// header's data block number follows.
-TEST(C3dEventWriter, TheDataMovesWhenTheParametersGrow) {
-  const test::C3dSpec spec = two_markers();
-  const std::string original = test::c3d_file(spec);
+// 200 events with descriptions long enough that the parameters outgrow their blocks.
+std::vector<C3dEventToWrite> many_events() {
   std::vector<C3dEventToWrite> many;
   for (std::size_t k = 0; k < 200; ++k) {
-    many.push_back({k % 2 ? "Right" : "Left", k % 3 ? "Foot Strike" : "Foot Off",
+    many.push_back({k % 2 ? "Right" : "Left", "Foot Strike",
                     "stillpoint: a description long enough to need blocks " + std::to_string(k),
                     k % 100});
   }
-  const std::string written = c3d_with_events(original, "walk.c3d", many);
-  ASSERT_GT(written.size(), original.size());
-  EXPECT_EQ((written.size() - original.size()) % 512, 0u);
-  const std::size_t moved = (written.size() - original.size()) / 512;
-  EXPECT_EQ(data_block(written), data_block(original) + moved);
-  EXPECT_TRUE(written.compare((data_block(written) - 1) * 512, std::string::npos, original,
-                              (data_block(original) - 1) * 512) == 0);
-  const C3dFile after = parse_c3d(written, "walk.c3d");
-  expect_same_points(parse_c3d(original, "walk.c3d"), after);
-  ASSERT_EQ(after.events.size(), 200u);
-  EXPECT_EQ(after.events[199].context, "Right");
-  EXPECT_NEAR(after.events[199].time, (10.0 + 99.0 - 1.0) / 100.0, 1e-6);
-  // Written again, the file's 200 events come first.
-  const C3dFile again =
-      parse_c3d(c3d_with_events(written, "walk.c3d", {{"General", "Left-FP", "", 0}}), "w.c3d");
-  ASSERT_EQ(again.events.size(), 201u);
-  EXPECT_EQ(again.events[200].label, "Left-FP");
+  return many;
+}
+
+// Many events outgrow the parameter section's blocks: the data moves by whole blocks, and the
+// header's data block number follows.
+TEST(C3dEventWriter, TheDataMovesWhenTheParametersGrow) {
+  for (const int processor : kProcessors) {
+    SCOPED_TRACE(processor);
+    const std::string original = test::c3d_file(two_markers(processor));
+    const std::string written = c3d_with_events(original, "walk.c3d", many_events());
+    ASSERT_GT(written.size(), original.size());
+    EXPECT_EQ((written.size() - original.size()) % 512, 0u);
+    const std::size_t moved = (written.size() - original.size()) / 512;
+    EXPECT_EQ(data_block(written), data_block(original) + moved);
+    EXPECT_TRUE(written.compare((data_block(written) - 1) * 512, std::string::npos, original,
+                                (data_block(original) - 1) * 512) == 0);
+    const C3dFile after = parse_c3d(written, "walk.c3d");
+    expect_same_points(parse_c3d(original, "walk.c3d"), after);
+    ASSERT_EQ(after.events.size(), 200u);
+    EXPECT_EQ(after.events[199].context, "Right");
+    EXPECT_NEAR(after.events[199].time, (10.0 + 99.0 - 1.0) / 100.0, 1e-6);
+    // Written again, the file's 200 events come first, each of their bytes as it was.
+    const std::string again = c3d_with_events(written, "walk.c3d", {{"General", "Left-FP", "", 0}});
+    const C3dFile read_again = parse_c3d(again, "w.c3d");
+    ASSERT_EQ(read_again.events.size(), 201u);
+    EXPECT_EQ(read_again.events[200].label, "Left-FP");
+    const auto times = [](const std::string& c3d) {
+      const C3dWords w = words_of(c3d);
+      const C3dParameters p(w, (w.u8(0) - 1) * 512 + 4, "w.c3d");
+      const C3dParameterEntry* t = p.find("EVENT", "TIMES");
+      return t != nullptr ? std::string(w.bytes.substr(t->data, t->bytes)) : std::string();
+    };
+    EXPECT_EQ(times(again).substr(0, 8 * 200), times(written));
+  }
+}
+
+// A file numbered from frame 0: its first frame is 1 / rate before the capture's frame 1, and
+// the take loader puts the event back on it (a frame count once wrapped round there).
+TEST(C3dEventWriter, AFileNumberedFromFrame0HasAnEventBeforeFrame1) {
+  test::C3dSpec spec = two_markers();
+  spec.first_frame = 0;
+  const std::string written =
+      c3d_with_events(test::c3d_file(spec), "zero.c3d", {{"Left", "Foot Strike", "", 0}});
+  const C3dFile after = parse_c3d(written, "zero.c3d");
+  ASSERT_EQ(after.events.size(), 1u);
+  EXPECT_NEAR(after.events[0].time, -0.01, 1e-7);
+  const test::TempFile file(written, "zero.c3d");
+  const Take take = load_take({file.path()});
+  ASSERT_EQ(take.labelled_events.size(), 1u);
+  EXPECT_EQ(take.labelled_events[0].frame, std::optional<std::size_t>(0));
 }
 
 TEST(C3dEventWriter, FilesItCannotWriteAreAnError) {
@@ -140,31 +182,13 @@ TEST(C3dEventWriter, FilesItCannotWriteAreAnError) {
   } catch (const InputError& e) {
     EXPECT_NE(e.message().find("expected one a C3D float holds"), std::string::npos);
   }
-  spec.processor = 85;  // DEC
-  try {
-    c3d_with_events(test::c3d_file(spec), "dec.c3d", {{"Left", "Foot Strike", "", 1}});
-    ADD_FAILURE() << "a DEC file written";
-  } catch (const InputError& e) {
-    EXPECT_NE(e.message().find("an Intel (84) processor type"), std::string::npos);
-  }
   EXPECT_THROW(c3d_with_events("not a C3D file", "x.c3d", {}), InputError);
-}
-
-// 200 events with descriptions long enough that the parameters outgrow their blocks.
-std::vector<C3dEventToWrite> many_events() {
-  std::vector<C3dEventToWrite> many;
-  for (std::size_t k = 0; k < 200; ++k) {
-    many.push_back({k % 2 ? "Right" : "Left", "Foot Strike",
-                    "stillpoint: a description long enough to need blocks " + std::to_string(k),
-                    k % 100});
-  }
-  return many;
 }
 
 // POINT:DATA_START of a written file, as the reader counts it.
 std::size_t data_start_parameter(const std::string& c3d) {
-  const C3dWords words{c3d, C3dProcessor::intel};
-  const C3dParameters params(words, (static_cast<unsigned char>(c3d[0]) - 1) * 512 + 4, "w.c3d");
+  const C3dWords words = words_of(c3d);
+  const C3dParameters params(words, (words.u8(0) - 1) * 512 + 4, "w.c3d");
   const C3dParameterEntry* p = params.find("POINT", "DATA_START");
   return p != nullptr ? c3d_count(words, *p).value_or(0) : 0;
 }
@@ -172,8 +196,9 @@ std::size_t data_start_parameter(const std::string& c3d) {
 // POINT:DATA_START is a count, read unsigned as the reader does: data from block 33 000 on
 // (beyond a signed 16-bit word) moves, and the parameter follows it in its own type.
 TEST(C3dEventWriter, TheDataStartParameterMovesInItsOwnType) {
-  for (const int type : {2, 4}) {
-    test::C3dSpec spec = two_markers();
+  for (const auto& [type, processor] : {std::pair{2, 84}, {4, 84}, {2, 86}, {4, 85}, {4, 86}}) {
+    SCOPED_TRACE(processor);
+    test::C3dSpec spec = two_markers(processor);
     spec.data_start_type = type;
     spec.spare_blocks = 33000;
     const std::string original = test::c3d_file(spec);
