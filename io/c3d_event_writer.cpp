@@ -120,7 +120,7 @@ class Writer {
           (static_cast<double>(before.first_frame) + static_cast<double>(e.frame) - 1.0) /
           before.rate;
       const double minutes = std::trunc(t / 60.0);  // seconds of the sign of t, below 60
-      if (!(std::abs(minutes) < 1e30)) {  // a float, and seconds below a minute, hold it
+      if (!(std::abs(minutes) < 1e30)) {            // a float, and seconds below a minute, hold it
         std::ostringstream what;
         what << "an event time of " << t << " s at " << before.rate
              << " frames per second, expected one a C3D float holds";
@@ -354,7 +354,7 @@ class Writer {
                             std::abs(a.time - b.time) <= 1e-6 * std::max(1.0, std::abs(a.time));
                    });
     if (!same) {
-      fail(0, "the same points and events once written, found others (not written)");
+      fail(0, std::string(kC3dReadBackMismatch));
     }
   }
 

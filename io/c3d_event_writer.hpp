@@ -22,6 +22,11 @@ struct C3dEventToWrite {
 // At most this many events in all: a C3D parameter's dimensions are bytes.
 constexpr std::size_t kMaxC3dEvents = 255;
 
+// The message (after "byte 0: ") of the read-back check's failure: the copy would not hold
+// what the file does, which is a fault of the writer, never of the file.
+constexpr std::string_view kC3dReadBackMismatch =
+    "the same points and events once written, found others (not written)";
+
 // The bytes of the C3D file `bytes` (read from `path`, named in messages) with `events` after
 // the events it has, in the file's own processor format (Intel, DEC or MIPS). Its EVENT group
 // (made when it has none) gets the seven arrays anew: its own events first, each with its

@@ -41,7 +41,11 @@ void run_command(const std::vector<std::string>& paths, std::initializer_list<co
   const int rc = stillpoint::run(static_cast<int>(argv.size()), argv.data(), out, err);
   stillpoint::fuzz::expect_exit_contract(rc, err.str(), paths, argv[1]);
   // The C3D event writer reads back what it wrote: a difference is its fault, not the file's.
-  if (err.str().find("once written, found others") != std::string::npos) {
+  // (Its whole message at the line's start: a reader's error may quote the input, into which
+  // libFuzzer writes the words it sees compared.)
+  if (err.str().rfind("stillpoint: error: " + paths[0] +
+                          ": byte 0: " + std::string(stillpoint::kC3dReadBackMismatch),
+                      0) == 0) {
     std::fprintf(stderr, "the C3D written differs from the one read: %s", err.str().c_str());
     std::abort();
   }
@@ -85,7 +89,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       stillpoint::c3d_with_events(std::string_view(bytes, n), paths[0],
                                   {{"Left", "Foot Strike", "fuzz", 0}});
     } catch (const stillpoint::InputError& e) {
-      if (std::string(e.what()).find("once written, found others") != std::string::npos) {
+      if (e.message().rfind("byte 0: " + std::string(stillpoint::kC3dReadBackMismatch), 0) == 0) {
         std::fprintf(stderr, "the C3D written differs from the one read: %s\n", e.what());
         std::abort();
       }
