@@ -74,6 +74,28 @@ TEST(C3dParameters, WordsFollowTheProcessor) {
   }
 }
 
+// What c3d_word and c3d_float write, C3dWords reads back, in each format; and the same bytes
+// as the test files' writer (tests/io/c3d_test_file.hpp).
+TEST(C3dParameters, WordsWrittenReadBack) {
+  for (const int processor : {84, 85, 86}) {
+    const C3dProcessor p = static_cast<C3dProcessor>(processor - 84);
+    for (const float v : {0.0f, 1.5f, -3.25e-5f, 0.14f, 59.99f, -1e30f, 0x1p-125f}) {
+      const std::string bytes = c3d_float(p, v);
+      EXPECT_EQ((C3dWords{bytes, p}.f32(0)), static_cast<double>(v)) << processor << " " << v;
+      test::C3dBytes expected(processor);
+      expected.f32(v);
+      EXPECT_EQ(bytes, expected.bytes) << processor << " " << v;
+    }
+    for (const int v : {0, 1, 255, 256, 32767, 40000, 65535}) {
+      const std::string bytes = c3d_word(p, static_cast<std::uint16_t>(v));
+      EXPECT_EQ((C3dWords{bytes, p}.u16(0)), v) << processor;
+      test::C3dBytes expected(processor);
+      expected.i16(v);
+      EXPECT_EQ(bytes, expected.bytes) << processor << " " << v;
+    }
+  }
+}
+
 TEST(C3dParameters, LookUpByGroupAndNameAsTheFileLastSaysIt) {
   test::C3dBytes b(84);
   group(b, 1, "POINT");
