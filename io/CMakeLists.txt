@@ -26,6 +26,7 @@ add_library(stillpoint_io STATIC
   take_grouping.cpp
   take_json.cpp
   take_loader.cpp
+  sparse_keys_note.cpp
   take_summary_writer.cpp
 )
 target_link_libraries(stillpoint_io PUBLIC stillpoint_kernel PRIVATE nlohmann_json::nlohmann_json)

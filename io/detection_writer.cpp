@@ -15,6 +15,7 @@
 #include "io/labelled_event_match.hpp"
 #include "io/plate_contact_match.hpp"
 #include "io/report_summary.hpp"
+#include "io/sparse_keys_note.hpp"
 #include "io/take_json.hpp"
 #include "io/text_format.hpp"
 
@@ -67,6 +68,9 @@ void write_detection_json(std::ostream& out, const Take& take, const DetectionSe
   }
   if (!take.clips.empty()) {
     t["clips"] = clips_json(take);
+  }
+  if (!take.sparse_keys.empty()) {
+    t["sparse_keys"] = sparse_keys_json(take);
   }
   j["take"] = std::move(t);
   j["parameters"] = parameters(settings);
@@ -250,6 +254,10 @@ void write_detection_text(std::ostream& out, const Take& take, const DetectionSe
   const std::vector<std::string> clips = clip_lines(take);
   for (std::size_t i = 0; i < clips.size(); ++i) {
     out << (i ? "          " : "clips     ") << clips[i] << '\n';
+  }
+  const std::vector<std::string> sparse = sparse_keys_lines(take);
+  for (std::size_t i = 0; i < sparse.size(); ++i) {
+    out << (i ? "          " : "keys      ") << sparse[i] << '\n';
   }
   std::snprintf(line, sizeof line,
                 "settings  speed tolerance %g m/s, drift tolerance %g m, min duration %g s,\n"

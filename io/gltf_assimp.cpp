@@ -15,6 +15,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
@@ -67,6 +68,42 @@ bool still_channel(const aiNodeAnim& a, const PathSamplers& samplers) {
 
 double seconds(double ticks, double tps) {
   return ticks / tps;
+}
+
+// Whether every key of `keys` holds the value of the first to within a millionth of it (or of
+// 1): the scale keys Assimp makes of an FBX node's curves vary so by rounding.
+template <class Key>
+bool nearly_constant_keys(const Key* keys, unsigned n) {
+  const auto components = [](const auto& v) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, aiQuaternion>) {
+      return std::array<double, 4>{v.w, v.x, v.y, v.z};
+    } else {
+      return std::array<double, 4>{v.x, v.y, v.z, 0.0};
+    }
+  };
+  const std::array<double, 4> first = components(keys[0].mValue);
+  return std::all_of(keys, keys + n, [&](const Key& k) {
+    const std::array<double, 4> c = components(k.mValue);
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (!(std::abs(c[i] - first[i]) <= 1e-6 * std::max(1.0, std::abs(first[i])))) {
+        return false;
+      }
+    }
+    return true;
+  });
+}
+
+// Whether `n` keys skip a frame of the take's grid (its first frame at `start` seconds,
+// `frame_time` apart) between their first and last: they lie on fewer frames than that span
+// holds. Keys lie on the grid (frame_grid).
+template <class Key>
+bool skips_frames(const Key* keys, unsigned n, double tps, double start, double frame_time) {
+  std::set<long long> frames;
+  for (unsigned k = 0; k < n; ++k) {
+    frames.insert(std::llround((seconds(keys[k].mTime, tps) - start) / frame_time));
+  }
+  return !frames.empty() &&
+         static_cast<long long>(frames.size()) < *frames.rbegin() - *frames.begin() + 1;
 }
 
 // Index of the last key at or before t (keys sorted by time), clamped to 0: a binary
@@ -687,6 +724,20 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
   out.frame_time = (times.back() - times.front()) / static_cast<double>(times.size() - 1);
   if (fbx) {
     fbx_units_and_up(*scene, path, out);
+    // The paths that move, and those read linearly across frames without a key of their own
+    // (a quaternion's sign may flip between keys: it then counts as moving).
+    for (const auto& [name, ch] : channels) {
+      const auto count = [&, &ch = ch](const auto* keys, unsigned n) {
+        if (n >= 2 && !nearly_constant_keys(keys, n)) {
+          ++out.moving_channels;
+          out.sparse_channels +=
+              skips_frames(keys, n, ch.ticks_per_second, times.front(), out.frame_time) ? 1 : 0;
+        }
+      };
+      count(ch.anim->mPositionKeys, ch.anim->mNumPositionKeys);
+      count(ch.anim->mRotationKeys, ch.anim->mNumRotationKeys);
+      count(ch.anim->mScalingKeys, ch.anim->mNumScalingKeys);
+    }
   } else {
     out.unit_reason = "glTF positions are in metres";
   }

@@ -41,6 +41,11 @@ struct GltfTake {
   // does not say (glTF: +Y by its specification, left to the caller).
   Eigen::Vector3d up = Eigen::Vector3d::Zero();
   std::vector<Clip> clips;  // every animation of the file, in file order; `file` left at 0
+  // FBX only (SparseKeys, kernel/take.hpp): the moving channels read, and those of them whose
+  // keys skip frames between their first and last. Both 0 for glTF, whose samplers say how
+  // frames between keys are read.
+  std::size_t moving_channels = 0;
+  std::size_t sparse_channels = 0;
 };
 
 // Animations of different nodes are parts of the take; of animations that key the same

@@ -8,7 +8,7 @@
 namespace stillpoint {
 namespace {
 
-constexpr std::string_view kMagic = "stillpoint-gltf/4\n";
+constexpr std::string_view kMagic = "stillpoint-gltf/5\n";
 constexpr std::uint64_t kNoParent = std::numeric_limits<std::uint64_t>::max();
 constexpr std::uint64_t kNoZonePoint = std::numeric_limits<std::uint64_t>::max();
 constexpr std::size_t kPoseBytes = 12 * sizeof(double);
@@ -91,6 +91,8 @@ void write_gltf_stream(std::ostream& out, const GltfTake& take) {
   put<double>(out, take.metres_per_unit);
   put_string(out, take.unit_reason);
   out.write(reinterpret_cast<const char*>(take.up.data()), 3 * sizeof(double));
+  put<std::uint64_t>(out, take.moving_channels);
+  put<std::uint64_t>(out, take.sparse_channels);
   put<std::uint64_t>(out, take.clips.size());
   for (const Clip& c : take.clips) {
     put_string(out, c.name);
@@ -141,6 +143,11 @@ GltfTake read_gltf_stream(std::string_view bytes, const std::string& path) {
   take.unit_reason = in.string();
   take.up = {in.get<double>(), in.get<double>(), in.get<double>()};
   if (!(take.metres_per_unit > 0.0) || !std::isfinite(take.metres_per_unit)) {
+    in.fail();
+  }
+  take.moving_channels = static_cast<std::size_t>(in.get<std::uint64_t>());
+  take.sparse_channels = static_cast<std::size_t>(in.get<std::uint64_t>());
+  if (take.sparse_channels > take.moving_channels) {
     in.fail();
   }
   take.clips.resize(in.count(8 + 1));  // a name's length and the read flag at least

@@ -3,8 +3,9 @@
 // (gltf_reader.hpp): a GltfTake, or the InputError that reading it raised.
 //
 // Layout (little-endian, as the machine writes it: both ends are the same build): the magic
-// "stillpoint-gltf/4\n", then a status byte. Status 0, a take: frames (u64), frame_time
-// (f64), metres_per_unit (f64), unit_reason (u64 length, bytes), up (3 f64), the clip count
+// "stillpoint-gltf/5\n", then a status byte. Status 0, a take: frames (u64), frame_time
+// (f64), metres_per_unit (f64), unit_reason (u64 length, bytes), up (3 f64), moving_channels
+// and sparse_channels (u64 each, the second at most the first), the clip count
 // (u64) and per clip its name (u64 length, bytes) and whether it was read (u8), the object
 // count (u64), then per object its name (u64 length, bytes), parent (u64, all ones for
 // none), prop (u8: 1 prop, 2 prop_from_file), zone points (u64 count, 3 f64 each), the

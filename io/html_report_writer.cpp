@@ -4,6 +4,7 @@
 #include "io/frame_rate_note.hpp"
 #include "io/labelled_event_match.hpp"
 #include "io/plate_contact_match.hpp"
+#include "io/sparse_keys_note.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -333,6 +334,9 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
   }
   for (const std::string& line : clip_lines(take)) {
     out << "<tr><th>clips</th><td>" << escape(line) << "</td></tr>\n";
+  }
+  for (const std::string& line : sparse_keys_lines(take)) {
+    out << "<tr><th>keys</th><td>" << escape(line) << "</td></tr>\n";
   }
   out << "<tr><th>speed tolerance</th><td>" << num(settings.speed_tolerance) << " m/s"
       << (settings.adapt_to_noise ? ", raised where a pair's jitter is larger"

@@ -213,6 +213,9 @@ Take load_take(const std::vector<std::string>& inputs, const LoadOptions& option
         frames = gltf.frames;
         frame_time = gltf.frame_time;
         per_file.push_back(std::move(gltf.objects));
+        if (gltf.sparse_channels > 0) {
+          take.sparse_keys.push_back({f, gltf.moving_channels, gltf.sparse_channels});
+        }
         if (!options.unit) {
           declare_metres(f, path, gltf.metres_per_unit, gltf.unit_reason);
         }

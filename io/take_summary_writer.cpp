@@ -13,6 +13,7 @@
 #include "io/json_text.hpp"
 #include "io/plate_contact_match.hpp"
 #include "io/report_summary.hpp"
+#include "io/sparse_keys_note.hpp"
 #include "io/take_json.hpp"
 #include "kernel/ascii.hpp"
 
@@ -64,6 +65,10 @@ void write_take_summary_text(std::ostream& out, const Take& take) {
   const std::vector<std::string> clips = clip_lines(take);
   for (std::size_t i = 0; i < clips.size(); ++i) {
     out << (i ? "          " : "clips:    ") << clips[i] << '\n';
+  }
+  const std::vector<std::string> sparse = sparse_keys_lines(take);
+  for (std::size_t i = 0; i < sparse.size(); ++i) {
+    out << (i ? "          " : "keys:     ") << sparse[i] << '\n';
   }
   out << "objects:  " << take.objects.size() << '\n';
   for (std::size_t i = 0; i < take.objects.size(); ++i) {
@@ -161,6 +166,9 @@ void write_take_summary_json(std::ostream& out, const Take& take) {
   }
   j["labelled_events"] = std::move(events);
   j["clips"] = clips_json(take);
+  if (!take.sparse_keys.empty()) {
+    j["sparse_keys"] = sparse_keys_json(take);
+  }
   out << json_text(j) << '\n';
 }
 

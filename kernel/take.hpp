@@ -87,6 +87,16 @@ struct LabelledEvent {
   std::optional<std::size_t> frame;
 };
 
+// An FBX file's moving channels (a node's translation, rotation or scale) of which some skip
+// frames between their first and last key: Assimp reads FBX curves as their keys joined by
+// straight lines (their tangents unread), so between keys the motion read may differ from the
+// curves as the file plays them.
+struct SparseKeys {
+  std::size_t file = 0;      // index into Take::files
+  std::size_t channels = 0;  // moving channels read
+  std::size_t sparse = 0;    // of them, those skipping frames; more than 0
+};
+
 struct Take {
   std::vector<std::string> files;  // as given, in order
   std::size_t frames = 0;
@@ -120,6 +130,8 @@ struct Take {
   std::vector<Clip> clips;
   // The clip asked for when read (--clip: a name or a 1-based number); empty for the default.
   std::string clip;
+  // The FBX files with sparsely keyed channels, in file order; empty when none.
+  std::vector<SparseKeys> sparse_keys;
 
   double duration() const { return frames > 1 ? static_cast<double>(frames - 1) / fps : 0.0; }
   // Whether a file was cut to the take's frames (file_frames).

@@ -11,9 +11,12 @@
 #include <vector>
 
 #include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
 
+#include "io/detection_writer.hpp"
 #include "io/input_error.hpp"
 #include "io/take_loader.hpp"
+#include "io/take_summary_writer.hpp"
 #include "merge/detect_constraints.hpp"
 #include "test_support.hpp"
 
@@ -36,6 +39,7 @@ struct FbxNode {
   // FBX RotationPivot and ScalingPivot, file units: the node rotates about this point of its
   // parent's frame offset by its translation (local = T * Rp * R * Rp^-1).
   Eigen::Vector3d rotation_pivot = Eigen::Vector3d::Zero();
+  std::size_t key_every = 1;  // its curves keyed on every this many frames, and the last
 };
 
 std::string joined(const std::vector<std::string>& v) {
@@ -52,8 +56,8 @@ std::string number(double v) {
   return buf;
 }
 
-// An ASCII FBX 7.4 file of `nodes` keyed on every frame at `fps`, with the given
-// UnitScaleFactor (centimetres per unit) and UpAxis (0, 1, 2: X, Y, Z).
+// An ASCII FBX 7.4 file of `nodes` keyed at `fps` (each on every key_every-th frame), with the
+// given UnitScaleFactor (centimetres per unit) and UpAxis (0, 1, 2: X, Y, Z).
 std::string ascii_fbx(const std::vector<FbxNode>& nodes, double fps, double unit_scale,
                       int up_axis) {
   std::ostringstream objects, connections;
@@ -117,12 +121,15 @@ std::string ascii_fbx(const std::vector<FbxNode>& nodes, double fps, double unit
         const std::vector<double>& values = channels[static_cast<std::size_t>(axis)];
         std::vector<std::string> times, keys;
         for (std::size_t f = 0; f < values.size(); ++f) {
+          if (f % n.key_every != 0 && f + 1 != values.size()) {
+            continue;
+          }
           times.push_back(std::to_string(static_cast<long long>(
               std::llround(static_cast<double>(f) * static_cast<double>(kTicksPerSecond) / fps))));
           keys.push_back(number(values[f]));
         }
         const long long curve = id++;
-        const std::string count = std::to_string(values.size());
+        const std::string count = std::to_string(times.size());
         objects << "\tAnimationCurve: " << curve << ", \"AnimCurve::\", \"\" {\n"
                 << "\t\tDefault: 0\n\t\tKeyVer: 4009\n"
                 << "\t\tKeyTime: *" << count << " {\n\t\t\ta: " << joined(times) << "\n\t\t}\n"
@@ -353,6 +360,41 @@ TEST(FbxReader, TheCarriedBallIsStillAgainstTheHand) {
     }
   }
   EXPECT_TRUE(carried);
+}
+
+// A ball keyed on every third frame beside a hand keyed on every one: Assimp joins the ball's
+// keys by straight lines, and the reports say so; a file keyed on every frame says nothing.
+TEST(FbxReader, ChannelsThatSkipFramesBetweenKeysAreReported) {
+  Carry c = carry();
+  const test::TempFile baked(ascii_fbx(c.nodes, 30.0, 1.0, 1), "baked.fbx");
+  EXPECT_TRUE(load_take({baked.path()}).sparse_keys.empty());
+  c.nodes[2].key_every = 3;
+  const test::TempFile file(ascii_fbx(c.nodes, 30.0, 1.0, 1), "sparse.fbx");
+  const Take take = load_take({file.path()});
+  EXPECT_EQ(take.frames, 61u);
+  ASSERT_EQ(take.sparse_keys.size(), 1u);
+  EXPECT_EQ(take.sparse_keys[0].file, 0u);
+  // The hand's and the ball's translation and rotation move (the finger's is constant); the
+  // ball's two skip frames.
+  EXPECT_EQ(take.sparse_keys[0].channels, 4u);
+  EXPECT_EQ(take.sparse_keys[0].sparse, 2u);
+  const Detection d = detect_constraints(take, DetectionSettings{});
+  const DetectionCounts counts{d.pairs, d.elementary, {}};
+  std::ostringstream text, json, info;
+  write_detection_text(text, take, DetectionSettings{}, d.constraints, counts);
+  EXPECT_NE(text.str().find("\nkeys      " + file.path() +
+                            ": 2 of 4 moving channels skip frames between keys: read linearly"),
+            std::string::npos)
+      << text.str();
+  write_detection_json(json, take, DetectionSettings{}, d.constraints, counts);
+  const nlohmann::json j = nlohmann::json::parse(json.str());
+  ASSERT_EQ(j["take"]["sparse_keys"].size(), 1u);
+  EXPECT_EQ(j["take"]["sparse_keys"][0]["file"], file.path());
+  EXPECT_EQ(j["take"]["sparse_keys"][0]["channels"], 4);
+  EXPECT_EQ(j["take"]["sparse_keys"][0]["sparse"], 2);
+  write_take_summary_text(info, take);
+  EXPECT_NE(info.str().find("\nkeys:     " + file.path() + ": 2 of 4"), std::string::npos)
+      << info.str();
 }
 
 }  // namespace

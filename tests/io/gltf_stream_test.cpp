@@ -17,6 +17,8 @@ GltfTake sample() {
   t.unit_reason = "FBX UnitScaleFactor 2.54 (centimetres per unit)";
   t.up = {0.0, 0.0, -1.0};
   t.clips = {{0, "idle", false}, {0, "walk", true}};
+  t.moving_channels = 93;
+  t.sparse_channels = 12;
   for (int k = 0; k < 2; ++k) {
     Object o;
     o.name = k == 0 ? "Hips" : "mug";
@@ -52,6 +54,8 @@ TEST(GltfStream, RoundTripIsExact) {
   EXPECT_EQ(back.metres_per_unit, t.metres_per_unit);
   EXPECT_EQ(back.unit_reason, t.unit_reason);
   EXPECT_EQ(back.up, t.up);
+  EXPECT_EQ(back.moving_channels, 93u);
+  EXPECT_EQ(back.sparse_channels, 12u);
   ASSERT_EQ(back.clips.size(), 2u);
   for (std::size_t k = 0; k < 2; ++k) {
     EXPECT_EQ(back.clips[k].name, t.clips[k].name);
@@ -94,6 +98,10 @@ TEST(GltfStream, RefusesTruncatedOrDamagedStreams) {
     huge[count_at + i] = '\xff';
   }
   EXPECT_THROW(read_gltf_stream(huge, "t.glb"), InputError);
+  // More channels skipping frames than channels moving.
+  GltfTake odd = sample();
+  odd.sparse_channels = 94;
+  EXPECT_THROW(read_gltf_stream(bytes_of(odd), "t.glb"), InputError);
 }
 
 }  // namespace
