@@ -335,7 +335,8 @@ class Writer {
   }
 
   static bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), 8 * a.size()) == 0;
+    return a.size() == b.size() &&
+           (a.empty() || std::memcmp(a.data(), b.data(), 8 * a.size()) == 0);
   }
 
   // The file written holds what the file read did, and the events after its own.

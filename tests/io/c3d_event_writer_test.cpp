@@ -147,6 +147,20 @@ TEST(C3dEventWriter, TheDataMovesWhenTheParametersGrow) {
   }
 }
 
+// A file of no markers (a fuzzed one's: the read-back check compared its empty points with
+// memcmp of a null pointer, undefined behaviour that UBSan reports) still gets its events.
+TEST(C3dEventWriter, AFileWithoutMarkersGetsItsEvents) {
+  test::C3dSpec spec;
+  spec.frames.assign(20, {});
+  const std::string original = test::c3d_file(spec);
+  ASSERT_TRUE(parse_c3d(original, "empty.c3d").positions.empty());
+  const C3dFile after = parse_c3d(
+      c3d_with_events(original, "empty.c3d", {{"Left", "Foot Strike", "", 2}}), "empty.c3d");
+  EXPECT_EQ(after.frames, 20u);
+  ASSERT_EQ(after.events.size(), 1u);
+  EXPECT_NEAR(after.events[0].time, 0.02, 1e-7);
+}
+
 // A file numbered from frame 0: its first frame is 1 / rate before the capture's frame 1, and
 // the take loader puts the event back on it (a frame count once wrapped round there).
 TEST(C3dEventWriter, AFileNumberedFromFrame0HasAnEventBeforeFrame1) {
