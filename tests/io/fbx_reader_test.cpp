@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/detection_writer.hpp"
+#include "io/html_report_writer.hpp"
 #include "io/input_error.hpp"
 #include "io/take_loader.hpp"
 #include "io/take_summary_writer.hpp"
@@ -395,6 +396,9 @@ TEST(FbxReader, ChannelsThatSkipFramesBetweenKeysAreReported) {
   write_take_summary_text(info, take);
   EXPECT_NE(info.str().find("\nkeys:     " + file.path() + ": 2 of 4"), std::string::npos)
       << info.str();
+  std::ostringstream html;
+  write_html_report(html, take, DetectionSettings{}, d.constraints, counts);
+  EXPECT_NE(html.str().find("<tr><th>keys</th><td>" + file.path() + ": 2 of 4"), std::string::npos);
 }
 
 }  // namespace
