@@ -48,8 +48,10 @@ struct C3dParameterEntry {
   // Parameters only:
   int type = 0;  // -1 char, 1 byte, 2 int16, 4 float
   std::vector<std::size_t> dims;
-  std::size_t data = 0;   // byte offset of the values
-  std::size_t bytes = 0;  // their size: the product of the dimensions times |type|
+  std::size_t data = 0;  // byte offset of the values
+  // Their size: the product of the dimensions times |type| (the product held just beyond the
+  // file's size, where the walk fails, so that it never wraps round).
+  std::size_t bytes = 0;
 
   std::size_t name_length() const { return next_at - start - 2; }
 };
