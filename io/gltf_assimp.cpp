@@ -71,25 +71,30 @@ double seconds(double ticks, double tps) {
 }
 
 // Whether every key of `keys` holds the value of the first to within a millionth of it (or of
-// 1): the scale keys Assimp makes of an FBX node's curves vary so by rounding.
+// 1): the scale keys Assimp makes of an FBX node's curves vary so by rounding. A rotation key
+// may be the first's quaternion negated, the same rotation.
 template <class Key>
 bool nearly_constant_keys(const Key* keys, unsigned n) {
+  constexpr bool rotation = std::is_same_v<decltype(keys[0].mValue), aiQuaternion>;
   const auto components = [](const auto& v) {
-    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, aiQuaternion>) {
+    if constexpr (rotation) {
       return std::array<double, 4>{v.w, v.x, v.y, v.z};
     } else {
       return std::array<double, 4>{v.x, v.y, v.z, 0.0};
     }
   };
   const std::array<double, 4> first = components(keys[0].mValue);
-  return std::all_of(keys, keys + n, [&](const Key& k) {
-    const std::array<double, 4> c = components(k.mValue);
+  const auto near = [&](const std::array<double, 4>& c, double sign) {
     for (std::size_t i = 0; i < 4; ++i) {
-      if (!(std::abs(c[i] - first[i]) <= 1e-6 * std::max(1.0, std::abs(first[i])))) {
+      if (!(std::abs(sign * c[i] - first[i]) <= 1e-6 * std::max(1.0, std::abs(first[i])))) {
         return false;
       }
     }
     return true;
+  };
+  return std::all_of(keys, keys + n, [&](const Key& k) {
+    const std::array<double, 4> c = components(k.mValue);
+    return near(c, 1.0) || (rotation && near(c, -1.0));
   });
 }
 
@@ -724,8 +729,7 @@ GltfTake read_gltf_assimp(const std::string& path, const std::string& clip) {
   out.frame_time = (times.back() - times.front()) / static_cast<double>(times.size() - 1);
   if (fbx) {
     fbx_units_and_up(*scene, path, out);
-    // The paths that move, and those read linearly across frames without a key of their own
-    // (a quaternion's sign may flip between keys: it then counts as moving).
+    // The paths that move, and those read linearly across frames without a key of their own.
     for (const auto& [name, ch] : channels) {
       const auto count = [&, &ch = ch](const auto* keys, unsigned n) {
         if (n >= 2 && !nearly_constant_keys(keys, n)) {
