@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cassert>
-#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -27,7 +26,6 @@ struct Entry {
   std::string name;   // upper case
   std::string bytes;  // the whole entry; its next-entry offset is written anew
   std::size_t name_length = 0;
-  int type = 0;                   // parameters: -1 char, 1 byte, 2 int16, 4 float
   std::size_t data = 0;           // parameters: where the values start in `bytes`
   std::size_t source = kNotRead;  // its index in the file's entries; kNotRead when new
 };
@@ -249,7 +247,6 @@ class Writer {
       e.id = p.id;
       e.name = p.name;
       e.name_length = p.name_length();
-      e.type = p.type;
       e.data = p.data - p.start;
       e.bytes = std::string(b_.substr(p.start, entry_end - p.start));
       e.source = k;
@@ -296,7 +293,6 @@ class Writer {
     e.id = group;
     e.name = name;
     e.name_length = name.size();
-    e.type = type;
     e.bytes = std::string(1, static_cast<char>(name.size())) + static_cast<char>(group) + name +
               std::string(2, '\0') + static_cast<char>(type) + static_cast<char>(dims.size());
     for (const std::size_t d : dims) {

@@ -172,6 +172,10 @@ std::optional<std::size_t> c3d_count(const C3dWords& words, const C3dParameterEn
   return std::nullopt;
 }
 
+std::string c3d_trimmed(std::string_view s) {
+  return std::string(trim_blank(s, [](char c) { return c == ' ' || c == '\0' || c == '\t'; }));
+}
+
 std::vector<std::string> c3d_strings(const C3dWords& words, const C3dParameterEntry& p) {
   std::vector<std::string> out;
   if (p.type != -1 || p.dims.empty() || p.dims[0] == 0) {
@@ -181,8 +185,7 @@ std::vector<std::string> c3d_strings(const C3dWords& words, const C3dParameterEn
   const std::size_t count =
       std::min(p.dims.size() > 1 ? p.dims[1] : std::size_t{1}, p.bytes / width);
   for (std::size_t k = 0; k < count; ++k) {
-    out.emplace_back(trim_blank(words.bytes.substr(p.data + k * width, width),
-                                [](char c) { return c == ' ' || c == '\0' || c == '\t'; }));
+    out.push_back(c3d_trimmed(words.bytes.substr(p.data + k * width, width)));
   }
   return out;
 }

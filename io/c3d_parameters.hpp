@@ -90,7 +90,10 @@ class C3dParameters {
 // no value or is characters.
 std::optional<std::size_t> c3d_count(const C3dWords& words, const C3dParameterEntry& p);
 
-// A character array's strings, trimmed of spaces, tabs and NULs at both ends: dims[0]
+// `s` without the spaces, tabs and NULs at its ends, as C3D pads its strings.
+std::string c3d_trimmed(std::string_view s);
+
+// A character array's strings, trimmed (c3d_trimmed): dims[0]
 // characters each, dims[1] of them (fewer when the values hold fewer: dims 8 x 6 x 0 hold
 // none). Empty for another type.
 std::vector<std::string> c3d_strings(const C3dWords& words, const C3dParameterEntry& p);

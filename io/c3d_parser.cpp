@@ -12,7 +12,6 @@
 #include "io/coordinate_limit.hpp"
 #include "io/file_bytes.hpp"
 #include "io/input_error.hpp"
-#include "kernel/ascii.hpp"
 
 namespace stillpoint {
 namespace {
@@ -101,11 +100,11 @@ class Reader {
     out.first_frame = first;
     out.frames = frames;
     out.rate = rate;
-    out.units = trimmed(text("POINT", "UNITS").value_or("mm"));
+    out.units = c3d_trimmed(text("POINT", "UNITS").value_or("mm"));
     if (out.units.empty()) {
       out.units = "mm";
     }
-    const std::string screen = trimmed(text("POINT", "Y_SCREEN").value_or(""));
+    const std::string screen = c3d_trimmed(text("POINT", "Y_SCREEN").value_or(""));
     const int axis = screen.size() == 2 ? std::toupper(static_cast<unsigned char>(screen[1])) : 0;
     if (axis >= 'X' && axis <= 'Z' && (screen[0] == '+' || screen[0] == '-')) {
       out.up[static_cast<std::size_t>(axis - 'X')] = screen[0] == '+' ? 1.0 : -1.0;
@@ -172,10 +171,6 @@ class Reader {
       return std::nullopt;
     }
     return std::string(b_.substr(p->data, p->bytes));
-  }
-
-  static std::string trimmed(std::string_view s) {
-    return std::string(trim_blank(s, [](char c) { return c == ' ' || c == '\0' || c == '\t'; }));
   }
 
   std::vector<std::string> strings(const std::string& group, const std::string& name) const {

@@ -426,8 +426,7 @@ void write_html_report(std::ostream& out, const Take& take, const DetectionSetti
       << "\"></span>rigid<span style=\"background:" << colour(ConstraintKind::line)
       << "\"></span>line<span style=\"background:" << colour(ConstraintKind::point)
       << "\"></span>point"
-      << (std::any_of(take.objects.begin(), take.objects.end(),
-                      [](const Object& o) { return o.filled_frames() > 0; })
+      << (s.gaps.objects > 0
               ? "<span class=\"k-gap\"></span>filled in, not measured (a marker not seen)"
               : "")
       << "</p>\n";

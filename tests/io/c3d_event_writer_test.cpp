@@ -45,6 +45,11 @@ C3dWords words_of(const std::string& c3d) {
   return {c3d, static_cast<C3dProcessor>(static_cast<unsigned char>(c3d[params + 3]) - 84)};
 }
 
+// The parameter section of a C3D file's words.
+C3dParameters parameters_of(const C3dWords& words) {
+  return C3dParameters(words, (words.u8(0) - 1) * 512 + 4, "w.c3d");
+}
+
 // The header's data section block number (1-based).
 std::size_t data_block(const std::string& c3d) {
   return words_of(c3d).u16(16);
@@ -139,7 +144,7 @@ TEST(C3dEventWriter, TheDataMovesWhenTheParametersGrow) {
     EXPECT_EQ(read_again.events[200].label, "Left-FP");
     const auto times = [](const std::string& c3d) {
       const C3dWords w = words_of(c3d);
-      const C3dParameters p(w, (w.u8(0) - 1) * 512 + 4, "w.c3d");
+      const C3dParameters p = parameters_of(w);
       const C3dParameterEntry* t = p.find("EVENT", "TIMES");
       return t != nullptr ? std::string(w.bytes.substr(t->data, t->bytes)) : std::string();
     };
@@ -202,7 +207,7 @@ TEST(C3dEventWriter, FilesItCannotWriteAreAnError) {
 // POINT:DATA_START of a written file, as the reader counts it.
 std::size_t data_start_parameter(const std::string& c3d) {
   const C3dWords words = words_of(c3d);
-  const C3dParameters params(words, (words.u8(0) - 1) * 512 + 4, "w.c3d");
+  const C3dParameters params = parameters_of(words);
   const C3dParameterEntry* p = params.find("POINT", "DATA_START");
   return p != nullptr ? c3d_count(words, *p).value_or(0) : 0;
 }
